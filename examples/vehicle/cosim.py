@@ -9,7 +9,7 @@ Coupling (docs/vehicle-run.md §4 gives the reasons and the step study):
   thereby not integrated explicitly — held forces on an undamped stiff spring grow at any step.
 - `omegaMode = input` (default): the wheelset spin ω is a state of the vehicle model, coupled like
   the other DOFs; `freeRolling`: the FMU solves ω quasi-statically (the car follows solved.omega).
-- Explicit parallel (Jacobi) scheme, step h (0.5 ms by default): at t_n all four units get the
+- Explicit parallel (Jacobi) scheme, step h (1 ms by default): at t_n all four units get the
   vehicle state at t_n; their forces are held over [t_n, t_n + h] while scipy integrates the car —
   stable while h·(creep damping rates 2 f22/(m V), 2 f11 a²/(I V), f11 r²/(I_y V) ≈ 120–300 1/s) is
   well below 2. By default (`coupling = "jacobian"`) the held forces get, inside the step only, the
@@ -214,7 +214,7 @@ class RunConfig:
 
     speed: float = 300 / 3.6        # m/s
     distance: float = 300.0         # m run by the car
-    step: float = 5e-4              # s, communication step (the step study: docs/vehicle-run.md §5)
+    step: float = 1e-3              # s, communication step (the step study: docs/vehicle-run.md §5)
     friction: float = 0.35
     x_start: float = 20.0           # m, car centre at t = 0 (the rear wheelset at x_start − 10 m)
     ws_y0: float = 0.0              # m, initial lateral shift of every wheelset
@@ -229,6 +229,12 @@ class RunConfig:
     shadow_every: int = 1           # shadow units are stepped every n-th step (with n·h)
     checkpoint_every_m: float = 0.0  # m between on_checkpoint calls (0: none)
     checkpoint_first_m: float = 0.0  # m of the first on_checkpoint call (0: checkpoint_every_m)
+    refine: int = 1                 # > 1: a refused step is repeated from rollback_steps back with h/refine
+    refine_max: int = 64            # the finest substep is h/refine_max
+    flange_substeps: int = 1        # > 1: while a wheel touches its flange, substeps h/flange_substeps
+    flange_hold_steps: int = 20     # base steps the flange substeps last after the last flange contact
+    flange_angle: float = 0.15      # rad: a patch steeper than this counts as a flange contact
+    rollback_steps: int = 10        # base steps kept (FMU states) for the rollback
 
 
 @dataclass
@@ -406,104 +412,199 @@ class CoSimulation:
                                np.full(m.d_yaw.shape[0], 1e-9)])
 
     # -- the run
+    def _comm_step(self, t: float, h: float, x: np.ndarray, shadow_h: float, record: bool):
+        """One communication step [t, t + h] from the car's state x: inputs at t, every drive unit
+        stepped by h (the shadows by shadow_h if it is > 0), the car integrated with the held forces
+        and the interface Jacobian. Returns the new state; raises when a unit refuses the step."""
+        cfg, m = self.cfg, self.model
+        r0, r1, r2, xs = self.rails_at(t)
+        pos, vel, acc = self.prescribed(r0, r1, r2)
+        ctx = StepInputs(t, np.zeros(m.nf), np.zeros(N_WS), pos, vel, acc)
+        loads = m.wheel_loads(x, ctx, self.fy_prev, self.arms)
+        ins = self.contact_inputs(x, ctx, loads, r0, r1)
+        self._last_inputs, self._last_x = ins, xs[0]
+        tic = time.perf_counter()
+        outs = [unit.step(t, h, u) for unit, u in zip(self.units, ins)]
+        toc = time.perf_counter()
+        if shadow_h > 0:
+            for j, (unit, u) in enumerate(zip(self.shadows, ins)):
+                o = unit.step(t, shadow_h, u)
+                self.status_or |= int(o.get("status", 0))
+                self.tgamma_sum_shadow[j] += [shadow_h * o.get(f"{s}.Tgamma", 0.0) for s in ("left", "right")]
+        self.t_fmu += toc - tic
+        self.t_shadow += time.perf_counter() - toc
+        self.calls += len(self.units)
+        self.shadow_calls += len(self.shadows) if shadow_h > 0 else 0
+        for j, o in enumerate(outs):
+            self.status_or |= int(o.get("status", 0))
+            self.tgamma_sum[j] += [h * o.get(f"{s}.Tgamma", 0.0) for s in ("left", "right")]
+        if cfg.omega_mode == "freeRolling":  # ω quasi-static, solved by the contact units
+            x = x.copy()
+            x[2 * m.nf:2 * m.nf + N_WS] = [o["solved.omega"] for o in outs]
+        x_prev = x
+        f, torque = self.absorb_outputs(outs, r0)
+        self.update_arms(outs, x_prev)
+        ctx.f_contact, ctx.spin_torque = f, torque
+        if cfg.coupling in ("jacobian", "jacobian-v"):
+            self.attach_jacobian(ctx, x, outs, r1, with_positions=cfg.coupling == "jacobian")
+        elif cfg.coupling != "zoh":
+            raise ValueError(f"unknown coupling {cfg.coupling!r}")
+        if record:
+            self.rows.append(self._row(t, xs[0], x_prev, ins, outs, loads))
+        tic = time.perf_counter()
+        x, nf_ = self.integrate_step(x, ctx, t, h)
+        self.t_ode += time.perf_counter() - tic
+        self.nfev += nf_
+        if not np.all(np.isfinite(x)):
+            raise RuntimeError(f"the state became non-finite at t = {t:.4f} s")
+        self._last_outs = outs
+        return x
+
+    def flange_contact(self, outs) -> bool:
+        """True when a wheel touches its flange: two patches on a wheel, or a patch whose contact
+        angle exceeds cfg.flange_angle (the LMA tread's angles stay below ≈ 0.06 rad)."""
+        lim = self.cfg.flange_angle
+        for o in outs:
+            for sd in ("left", "right"):
+                if o.get(f"{sd}.patches", 1) >= 2 or abs(o.get(f"{sd}.p1.contactAngle", 0.0)) > lim:
+                    return True
+        return False
+
+    def _snapshot(self, n: int, x: np.ndarray) -> dict:
+        """Everything a continuation from base step n needs (the FMU states by fmi2GetFMUstate)."""
+        return {"n": n, "x": x.copy(), "fy": self.fy_prev.copy(), "arms": self.arms.copy(),
+                "oz": self.offset_z.copy(), "or": self.offset_roll.copy(),
+                "tg": self.tgamma_sum.copy(), "tgs": self.tgamma_sum_shadow.copy(),
+                "rows": len(self.rows),
+                "fmu": [u.fmu.getFMUstate() for u in self.units + self.shadows]}
+
+    def _restore(self, snap: dict) -> np.ndarray:
+        for u, s in zip(self.units + self.shadows, snap["fmu"]):
+            u.fmu.setFMUstate(s)
+        self.fy_prev[:], self.arms[:] = snap["fy"], snap["arms"]
+        self.offset_z[:], self.offset_roll[:] = snap["oz"], snap["or"]
+        self.tgamma_sum[:], self.tgamma_sum_shadow[:] = snap["tg"], snap["tgs"]
+        del self.rows[snap["rows"]:]
+        return snap["x"].copy()
+
+    def _free(self, snap: dict):
+        for u, s in zip(self.units + self.shadows, snap["fmu"]):
+            u.fmu.freeFMUstate(s)
+
     def run(self) -> RunResult:
+        """The run. With cfg.refine > 1 (FMU units only) a step a unit refuses is not the end:
+        every unit and the car go back to the oldest of the last cfg.rollback_steps base steps and
+        repeat 2·rollback_steps base steps with substeps h/refine (then h/refine², …, up to
+        cfg.refine_max), the shadows stepped with the same substeps — a hard flange contact is then
+        followed more closely. A step that fails at the finest substep ends the run."""
         cfg, m = self.cfg, self.model
         omega0 = cfg.omega0 or cfg.speed / _standin_radius()
         x = m.initial_state(omega0, cfg.ws_y0)
         k_sh = max(1, int(cfg.shadow_every))
-        n_steps = int(round(cfg.distance / cfg.speed / cfg.step))
+        h = cfg.step
+        n_steps = int(round(cfg.distance / cfg.speed / h))
         if self.shadows:  # whole shadow steps: every unit covers the same distance
             n_steps = k_sh * int(np.ceil(n_steps / k_sh))
         columns = self._columns()
-        rows = []
-        t_fmu = t_ode = t_shadow = t_check = 0.0
-        nfev = 0
-        status_or = 0
+        self.rows = []
+        self.t_fmu = self.t_ode = self.t_shadow = 0.0
+        self.calls = self.shadow_calls = self.nfev = 0
+        self.status_or = 0
+        t_check = 0.0
         wall0 = time.perf_counter()
         last_progress = wall0
         failure = failed_inputs = None
-        steps_done = 0
         next_check = cfg.checkpoint_every_m if cfg.checkpoint_every_m > 0 else np.inf
         if cfg.checkpoint_first_m > 0 and cfg.checkpoint_every_m > 0:
             next_check = cfg.checkpoint_first_m
         self.tgamma_sum = np.zeros((N_WS, 2))          # Σ Tγ·h per wheel, drive units
         self.tgamma_sum_shadow = np.zeros((N_WS, 2))   # the same for the shadows
-        for n in range(n_steps):
-            t = n * cfg.step
-            r0, r1, r2, xs = self.rails_at(t)
-            pos, vel, acc = self.prescribed(r0, r1, r2)
-            ctx = StepInputs(t, np.zeros(m.nf), np.zeros(N_WS), pos, vel, acc)
-            loads = m.wheel_loads(x, ctx, self.fy_prev, self.arms)
-            ins = self.contact_inputs(x, ctx, loads, r0, r1)
-            tic = time.perf_counter()
+        can_refine = cfg.refine > 1 and all(hasattr(u, "fmu") for u in self.units + self.shadows)
+        ring: list = []
+        refine_until, level = -1, 1
+        can_flange = cfg.flange_substeps > 1
+        flange_sub, flange_until = max(1, int(cfg.flange_substeps)), -1
+        self.substeps = self.flange_episodes = 0
+        self.refinements = []
+        n = 0
+        while n < n_steps:
+            if can_refine and n % k_sh == 0:
+                ring.append(self._snapshot(n, x))
+                if len(ring) > max(1, cfg.rollback_steps // k_sh + 1):
+                    self._free(ring.pop(0))
+            if n >= refine_until:
+                level = 1
+            sub = max(level, flange_sub if n < flange_until else 1)
+            shadow_h = k_sh * h if (self.shadows and n % k_sh == 0) else 0.0
             try:
-                outs = [unit.step(t, cfg.step, u) for unit, u in zip(self.units, ins)]
-                toc = time.perf_counter()
-                if self.shadows and n % k_sh == 0:
-                    for j, (unit, u) in enumerate(zip(self.shadows, ins)):
-                        o = unit.step(t, k_sh * cfg.step, u)
-                        status_or |= int(o.get("status", 0))
-                        self.tgamma_sum_shadow[j] += [k_sh * cfg.step * o.get(f"{s}.Tgamma", 0.0)
-                                                      for s in ("left", "right")]
-            except Exception as exc:  # keep the history up to the failure
-                failure = f"contact unit failed at t = {t:.4f} s (x = {xs[0]:.2f} m): {exc}"
-                failed_inputs = ins
+                if sub == 1:
+                    x = self._comm_step(n * h, h, x, shadow_h, n % cfg.record_every == 0)
+                else:
+                    # substeps h/sub; the shadows keep their base rhythm (a step of k_sh·h with the
+                    # inputs at the start of the base step: the wear sampling is unchanged)
+                    for i in range(sub):
+                        x = self._comm_step(n * h + i * h / sub, h / sub, x, shadow_h if i == 0 else 0.0,
+                                            i == 0 and n % cfg.record_every == 0)
+                    self.substeps += sub
+                if can_flange and self.flange_contact(self._last_outs):
+                    if n + 1 >= flange_until:
+                        self.flange_episodes += 1
+                    flange_until = n + 1 + cfg.flange_hold_steps
+            except Exception as exc:  # noqa: BLE001 — a unit refused (or the ODE failed)
+                t_fail = n * h
+                if can_refine and ring and sub * cfg.refine <= cfg.refine_max:
+                    level = max(sub, 1) * cfg.refine
+                    snap = ring[0]
+                    x = self._restore(snap)
+                    for s in ring[1:]:
+                        self._free(s)
+                    ring = [snap]
+                    span = 2 * max(cfg.rollback_steps, k_sh)
+                    refine_until = snap["n"] + k_sh * int(np.ceil(span / k_sh))
+                    self.refinements.append({"t": t_fail, "x_m": cfg.x_start + cfg.speed * t_fail,
+                                             "back_to_t": snap["n"] * h, "substeps": level,
+                                             "reason": str(exc).splitlines()[0][:160]})
+                    self.log(f"  {self.name}step refused at t = {t_fail:.4f} s ({exc}); back to "
+                             f"t = {snap['n'] * h:.4f} s, substeps h/{level}")
+                    n = snap["n"]
+                    continue
+                failure = f"contact unit failed at t = {t_fail:.4f} s (x = {self._last_x:.2f} m): {exc}"
+                failed_inputs = self._last_inputs
                 self.log("error: " + failure)
                 break
-            t_fmu += toc - tic
-            t_shadow += time.perf_counter() - toc
-            for j, o in enumerate(outs):
-                status_or |= int(o.get("status", 0))
-                self.tgamma_sum[j] += [cfg.step * o.get(f"{s}.Tgamma", 0.0) for s in ("left", "right")]
-            if cfg.omega_mode == "freeRolling":  # ω quasi-static, solved by the contact units
-                x = x.copy()
-                x[2 * m.nf:2 * m.nf + N_WS] = [o["solved.omega"] for o in outs]
-            x_prev = x
-            f, torque = self.absorb_outputs(outs, r0)
-            self.update_arms(outs, x_prev)
-            ctx.f_contact, ctx.spin_torque = f, torque
-            if cfg.coupling in ("jacobian", "jacobian-v"):
-                self.attach_jacobian(ctx, x, outs, r1, with_positions=cfg.coupling == "jacobian")
-            elif cfg.coupling != "zoh":
-                raise ValueError(f"unknown coupling {cfg.coupling!r}")
-            if n % cfg.record_every == 0:
-                rows.append(self._row(t, xs[0], x_prev, ins, outs, loads))
-            tic = time.perf_counter()
-            x, nf_ = self.integrate_step(x, ctx, t, cfg.step)
-            t_ode += time.perf_counter() - tic
-            nfev += nf_
-            steps_done += 1
-            if not np.all(np.isfinite(x)):
-                raise RuntimeError(f"the state became non-finite at t = {t:.4f} s")
-            run_m = (n + 1) * cfg.step * cfg.speed
-            if self.on_checkpoint and (run_m >= next_check - 1e-9) and (n + 1) % k_sh == 0:
+            n += 1
+            run_m = n * h * cfg.speed
+            if self.on_checkpoint and (run_m >= next_check - 1e-9) and n % k_sh == 0 and n >= refine_until:
                 tic = time.perf_counter()
                 self.on_checkpoint(self, run_m)
                 t_check += time.perf_counter() - tic
                 next_check += cfg.checkpoint_every_m
+                for snap in ring:   # a checkpoint is a barrier: no rollback behind it
+                    self._free(snap)
+                ring = []
             now = time.perf_counter()
             if cfg.progress_every and now - last_progress > cfg.progress_every:
                 last_progress = now
                 rate = run_m / (now - wall0)
-                self.log(f"  {self.name}{100 * (n + 1) / n_steps:5.1f} %  {run_m:8.1f} m"
+                self.log(f"  {self.name}{100 * n / n_steps:5.1f} %  {run_m:8.1f} m"
                          f"  wall {now - wall0:7.1f} s  ({3.6 * rate:.2f} km/h of wall time, "
-                         f"{(n_steps - n - 1) * cfg.step * cfg.speed / max(rate, 1e-9) / 60:.1f} min left)")
+                         f"{(n_steps - n) * h * cfg.speed / max(rate, 1e-9) / 60:.1f} min left)")
+        for s in ring:
+            self._free(s)
         wall = time.perf_counter() - wall0
-        timing = {"wall_s": wall, "contact_s": t_fmu, "shadow_s": t_shadow, "vehicle_ode_s": t_ode,
-                  "checkpoint_s": t_check,
-                  "other_s": wall - t_fmu - t_shadow - t_ode - t_check, "steps": steps_done,
-                  "steps_planned": n_steps, "rhs_evaluations": nfev,
-                  "contact_calls": steps_done * len(self.units),
-                  "shadow_calls": (steps_done + k_sh - 1) // k_sh * len(self.shadows)}
-        info = {"status_or": status_or, "omega0": omega0, "failure": failure,
-                "failed_inputs": failed_inputs, "distance_m": steps_done * cfg.step * cfg.speed}
-        if self.units and all(getattr(u, "has_wear", False) for u in self.units):
-            try:  # the accumulated depth of every wheel (an instance in the Error state refuses)
-                info["wear_depth"] = np.array([u.wear_depth() for u in self.units])
-                info["wear_grid"] = self.units[0].wear_grid
-            except Exception:  # noqa: BLE001
-                pass
-        return RunResult(columns, np.array(rows), timing, info)
+        timing = {"wall_s": wall, "contact_s": self.t_fmu, "shadow_s": self.t_shadow,
+                  "vehicle_ode_s": self.t_ode, "checkpoint_s": t_check,
+                  "other_s": wall - self.t_fmu - self.t_shadow - self.t_ode - t_check, "steps": n,
+                  "steps_planned": n_steps, "rhs_evaluations": self.nfev,
+                  "contact_calls": self.calls, "shadow_calls": self.shadow_calls}
+        info = {"status_or": self.status_or, "omega0": omega0, "failure": failure,
+                "failed_inputs": failed_inputs, "distance_m": n * h * cfg.speed,
+                "refinements": self.refinements, "flange_episodes": self.flange_episodes,
+                "substeps": self.substeps}
+        if self.units and all(getattr(u, "has_wear", False) for u in self.units) and failure is None:
+            info["wear_depth"] = np.array([u.wear_depth() for u in self.units])
+            info["wear_grid"] = self.units[0].wear_grid
+        return RunResult(columns, np.array(self.rows), timing, info)
 
     def _columns(self) -> list:
         cols = ["t", "x_car"]

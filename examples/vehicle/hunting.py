@@ -344,13 +344,18 @@ def plot(result, speed_rows, out: Path, img):
     ax[0].set_ylim(-0.1, 0.3)
     ax[0].legend(fontsize=7)
     ax[0].grid(alpha=0.3)
-    for sname, e in result["sets"].items():
-        lam = [r["conicity"] for r in e["conicity_sweep"]]
-        vc = [r["critical_speed_kmh"] if r["critical_speed_kmh"] is not None else np.nan for r in e["conicity_sweep"]]
-        ax[1].plot(lam, vc, styles[sname] + "o", ms=3, label=f"{sname} (lowest unstable speed)")
+    for (sname, e), col in zip(result["sets"].items(), ("tab:blue", "tab:orange")):
+        lam = np.array([r["conicity"] for r in e["conicity_sweep"]])
+        vc = np.array([r["critical_speed_kmh"] if r["critical_speed_kmh"] is not None else np.nan
+                       for r in e["conicity_sweep"]])
+        ax[1].plot(lam, vc, styles[sname] + "o", ms=3, color=col, label=f"{sname}: lowest unstable speed")
+        st = np.isnan(vc)
+        if st.any():
+            ax[1].plot(lam[st], np.full(st.sum(), 600.0), "^", color=col, ms=6,
+                       label=f"{sname}: stable up to 600 km/h")
     ax[1].axhline(300, color="grey", lw=0.7, ls="--")
-    ax[1].set_xlabel("equivalent conicity")
-    ax[1].set_ylabel("critical speed (km/h); missing: stable up to 600 km/h")
+    ax[1].set_xlabel("equivalent conicity (creep coefficients of the standard LMA)")
+    ax[1].set_ylabel("critical speed (km/h)")
     ax[1].set_ylim(0, 620)
     ax[1].legend(fontsize=7)
     ax[1].grid(alpha=0.3)

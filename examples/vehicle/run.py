@@ -36,7 +36,7 @@ def parse_args(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--distance", type=float, default=300.0, help="metres run (default 300)")
     ap.add_argument("--speed", type=float, default=300.0, help="km/h (default 300)")
-    ap.add_argument("--step", type=float, default=5e-4, help="communication step, s (default 5e-4)")
+    ap.add_argument("--step", type=float, default=1e-3, help="communication step, s (default 1e-3)")
     ap.add_argument("--contact", choices=("auto", "fmu", "standin"), default="auto",
                     help="contact units: the FMU, the stand-in, or the FMU if it exists (default)")
     ap.add_argument("--fmu", default=str(cosim.DEFAULT_FMU), help="path of WheelRailWear.fmu")

@@ -48,8 +48,8 @@ SLIPS = ("plane", "curved")
 
 def parse_args(argv=None):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--distance", type=float, default=6000.0, help="m run per wheel type (default 6000)")
-    ap.add_argument("--step", type=float, default=5e-4, help="communication step, s (default 5e-4)")
+    ap.add_argument("--distance", type=float, default=10000.0, help="m run per wheel type (default 10 000)")
+    ap.add_argument("--step", type=float, default=1e-3, help="communication step, s (default 1e-3)")
     ap.add_argument("--shadow-every", type=int, default=1,
                     help="the shadow FMUs are stepped every n-th step with n·h (default 1)")
     ap.add_argument("--drive-slip", choices=SLIPS, default="curved",
@@ -65,8 +65,14 @@ def parse_args(argv=None):
     ap.add_argument("--contact-model", default=None, help="FMU contactModel (default: the FMU's, RNHM)")
     ap.add_argument("--fmu", default=str(cosim.DEFAULT_FMU))
     ap.add_argument("--fmu-param", action="append", default=[], metavar="NAME=VALUE")
-    ap.add_argument("--checkpoints", type=int, default=12, help="wear read-outs along the run")
-    ap.add_argument("--settle", type=float, default=50.0, help="m before the statistics start")
+    ap.add_argument("--checkpoints", type=int, default=20, help="wear read-outs along the run")
+    ap.add_argument("--flange-substeps", type=int, default=16,
+                    help="while a wheel touches its flange (two patches, or a contact angle above "
+                         "0.15 rad) and for 20 steps after, substeps h/n (default 16; 1: none)")
+    ap.add_argument("--refine", type=int, default=4,
+                    help="a step an FMU refuses (e.g. a hard flange contact) is repeated from 10 steps "
+                         "back with h/refine, then h/refine², down to h/16 (1: no retry; default 4)")
+    ap.add_argument("--settle", type=float, default=100.0, help="m before the wear and the statistics count (default 100)")
     ap.add_argument("--jobs", type=int, default=min(2, os.cpu_count() or 1),
                     help="parallel processes (one per wheel type; default 2)")
     ap.add_argument("--progress", type=float, default=30.0, help="s between progress lines")
@@ -77,6 +83,8 @@ def parse_args(argv=None):
     ap.add_argument("--step-study", action="store_true",
                     help="instead: the first case at h, h/2 and h/4 (--distance each), forces and "
                          "wear per km compared (step_study_wear.csv)")
+    ap.add_argument("--levels", type=int, default=3, choices=(2, 3),
+                    help="step study: h and h/2 (2) or h, h/2 and h/4 (3, default)")
     ap.add_argument("--sampling-study", action="store_true",
                     help="instead: the shadow FMUs with the DRIVE's rigid slip, stepped every "
                          "--shadow-every steps, against the drive FMUs stepped every step")
@@ -133,6 +141,7 @@ def run_case(key: str, label: str, wheel: str, args) -> dict:
         raise SystemExit(f"--distance must exceed twice the settling distance ({args.settle} m)")
     cfg = cosim.RunConfig(speed=speed, distance=args.distance, step=args.step,
                           shadow_every=args.shadow_every, checkpoint_first_m=args.settle,
+                          refine=args.refine, flange_substeps=args.flange_substeps,
                           checkpoint_every_m=(args.distance - args.settle) / max(1, args.checkpoints),
                           progress_every=args.progress,
                           record_every=max(1, int(round(args.distance / speed / args.step / 20000))))
@@ -170,6 +179,8 @@ def run_case(key: str, label: str, wheel: str, args) -> dict:
     stats = run_statistics(res, speed, args.settle, params.static_wheel_load)
     return {"key": key, "label": label, "wheel": wheel, "grid": grid, "history": history,
             "timing": res.timing, "failure": res.info["failure"], "distance_m": res.info["distance_m"],
+            "refinements": res.info["refinements"], "flange_episodes": res.info["flange_episodes"],
+            "substeps": res.info["substeps"],
             "status_or": res.info["status_or"], "stats": stats, "contact": desc,
             "track": {"source": track.source, **track.info}, "drive_slip": args.drive_slip,
             "shadow_slip": shadow_slip, "step": args.step, "shadow_every": args.shadow_every}
@@ -347,6 +358,8 @@ def write_outputs(cases: dict, args, wall: float) -> dict:
         summary["cases"][k] = {
             "label": c["label"], "wheel": c["wheel"], "distance_m": c["distance_m"],
             "failure": c["failure"], "status_or": c["status_or"], "timing": t, "stats": c["stats"],
+            "refinements": c.get("refinements", []), "flange_episodes": c.get("flange_episodes"),
+            "substeps": c.get("substeps"),
             "contact": c["contact"], "track": c["track"], "convergence": conv.get(k),
             "fig5": {kk: v for kk, v in f5.get(k, {}).items() if not isinstance(v, np.ndarray)}}
     summary["findings"] = [{"finding": a, "ours": b, "verdict": v} for a, b, v in findings(f5)]
@@ -436,6 +449,12 @@ def print_summary(summary: dict):
     for k, c in summary["cases"].items():
         st, t, f = c["stats"], c["timing"], c["fig5"]
         print(f"[{k}] {c['label']}: {c['distance_m']:.0f} m" + (f" — STOPPED: {c['failure']}" if c["failure"] else ""))
+        if c.get("flange_episodes") is not None:
+            print(f"    flange contacts: {c['flange_episodes']} episodes followed with substeps "
+                  f"({c['substeps']} substeps in all)")
+        for r in c.get("refinements", []):
+            print(f"    refused step at x = {r['x_m']:.1f} m, repeated with h/{r['substeps']} from "
+                  f"{r['back_to_t']:.3f} s: {r['reason']}")
         print(f"    wheel loads: mean {st['wheel_load_mean_N'] / 1e3:.3f} kN ({100 * st['wheel_load_mean_rel_static']:+.3f} % "
               f"of 73.5 kN), dynamic RMS {st['wheel_load_dynamic_rms_N'] / 1e3:.2f} kN")
         print(f"    lateral motion rel. to the track: RMS {', '.join(f'{v:.2f}' for v in st['yrel_rms_mm'])} mm, "
@@ -482,7 +501,7 @@ def step_metrics(case: dict) -> dict:
 
 def step_study(args) -> int:
     key, (label, wheel) = next(iter(case_profiles(args).items()))
-    steps = [args.step, args.step / 2, args.step / 4]
+    steps = [args.step, args.step / 2, args.step / 4][:args.levels]
     jobs = []
     for h in steps:
         a = argparse.Namespace(**vars(args))
@@ -493,6 +512,8 @@ def step_study(args) -> int:
         results = list(ex.map(_run_case_job, jobs))
     rows, profiles = [], []
     for r in results:
+        print(f"    {r['key']}: {r['distance_m']:.0f} m, {r.get('flange_episodes', 0)} flange-contact episodes, "
+              f"{len(r.get('refinements', []))} refused steps repeated")
         if r["failure"]:
             print(f"step study: the run {r['key']} stopped: {r['failure']}")
             return 3
@@ -502,15 +523,18 @@ def step_study(args) -> int:
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     keys = list(rows[0])
-    change = {k: [abs(rows[1][k] / rows[0][k] - 1), abs(rows[2][k] / rows[1][k] - 1)] for k in keys}
+    rel = lambda a, b: abs(b / a - 1) if a else 0.0  # noqa: E731
+    change = {k: [rel(rows[i][k], rows[i + 1][k]) for i in range(len(rows) - 1)] + [float("nan")] * (3 - len(rows))
+              for k in keys}
     for slip, col in (("plane", "W_P_mm"), ("curved", "W_C_mm")):
-        a, b, c = (p[col] for p in profiles)
-        change[f"wear_{slip}_profile_max_diff_rel_peak"] = [float(np.abs(a - b).max() / b.max()),
-                                                            float(np.abs(b - c).max() / c.max())]
+        p = [q[col] for q in profiles]
+        change[f"wear_{slip}_profile_max_diff_rel_peak"] = (
+            [float(np.abs(p[i] - p[i + 1]).max() / p[i + 1].max()) for i in range(len(p) - 1)]
+            + [float("nan")] * (3 - len(p)))
     with (out / "step_study_wear.csv").open("w") as fh:
         fh.write("metric," + ",".join(f"h={h * 1e3:g}ms" for h in steps) + ",change_h_to_h/2,change_h/2_to_h/4\n")
         for k in change:
-            vals = ",".join(f"{r[k]:.7g}" for r in rows) if k in rows[0] else ",,"
+            vals = ",".join(f"{r[k]:.7g}" for r in rows) if k in rows[0] else "," * (len(rows) - 1)
             fh.write(f"{k},{vals},{change[k][0]:.3e},{change[k][1]:.3e}\n")
     worst = max(c[0] for c in change.values())
     print(f"== step study ({label}, {args.distance:.0f} m, h = {', '.join(f'{h * 1e3:g}' for h in steps)} ms; "
