@@ -20,11 +20,17 @@ Coupling (docs/vehicle-run.md §4 gives the reasons and the step study):
 - Track irregularities enter as RAIL DISPLACEMENTS (`rail.S.y`, `rail.S.z`), the wheelset pose
   staying absolute: a gauge change moves the two rails apart, which no wheelset pose can express.
   The rail velocity inputs are the velocities of the rail MATERIAL (creepages are relative
-  velocities of material points): laterally zero for a rigid track — with the absolute yaw ψ the
-  lateral creepage is then ẏ/V − ψ, right to first order, whereas the convected rate V·y' would add
-  a spurious −y' — and vertically the convected rate V·z', which replaces the longitudinal slope of
-  the rail that the FMU's cross-section geometry ignores (the wheel's contact point then has no
-  velocity normal to the rail, as on the real sloped rail).
+  velocities of material points): laterally the flexible rail's deflection rate u̇ (zero for a rigid
+  track) — with the absolute yaw ψ the lateral creepage is then (ẏ − u̇)/V − ψ, right to first
+  order, whereas the convected rate V·y' of the irregularity would add a spurious −y' — and
+  vertically the convected rate V·z', which replaces the longitudinal slope of the rail that the
+  FMU's cross-section geometry ignores (the wheel's contact point then has no velocity normal to
+  the rail, as on the real sloped rail).
+- The rails are laterally flexible (VehicleModel.rail_velocity: a massless rail on a spring–damper
+  under each wheel, its deflection added to `rail.S.y`): on a rigid track the flange is a ≈ 3e9 N/m
+  wall and a rigid wheelset arriving at 0.2 m/s climbs it (docs/vehicle-run.md §4.3). While a wheel
+  touches its flange the loop takes substeps (RunConfig.flange_substeps); a step an FMU refuses is
+  repeated from a few steps back with finer substeps (RunConfig.refine, fmi2Get/SetFMUstate).
 """
 
 from __future__ import annotations
@@ -270,6 +276,7 @@ class CoSimulation:
         self.fy_prev = np.zeros(N_WS)
         self.offset_z = np.zeros(N_WS)
         self.offset_roll = np.zeros(N_WS)
+        self.rail_udot = np.zeros((N_WS, 2))   # u̇ of the flexible rails at the current step
 
     # -- rails and prescribed wheelset motion
     def rails_at(self, t: float):
@@ -293,6 +300,7 @@ class CoSimulation:
     def contact_inputs(self, x, ctx, loads, rails0, rails1) -> list:
         q, v, omega, _ = self.model.split(x)
         m = self.model
+        u_rail = m.rail_deflection(x)
         ins = []
         for j in range(N_WS):
             u = {"speed": self.cfg.speed, "ws.y": q[m.i_ws_y[j]], "ws.z": ctx.pos_p[2 * j],
@@ -302,13 +310,15 @@ class CoSimulation:
                  "ws.omega": omega[j], "track.curvature": 0.0, "friction": self.cfg.friction,
                  "load.left": loads[j, 0], "load.right": loads[j, 1]}
             for c, side in ((0, "left"), (1, "right")):
-                u[f"rail.{side}.y"] = rails0[j, c]
+                u[f"rail.{side}.y"] = rails0[j, c] + u_rail[j, c]
                 u[f"rail.{side}.z"] = rails0[j, 2 + c]
-                # rigid track: the rail material does not move laterally (η = ẏ/V − ψ with the
-                # absolute yaw is then exact to first order); vertically the convected rate V·z'
-                # stands in for the longitudinal rail slope that the FMU's cross-section geometry
-                # does not see, so that a wheel following its rail has no normal velocity
-                u[f"rail.{side}.vy"] = 0.0
+                # laterally the rail MATERIAL's velocity: the irregularity is fixed in space (its
+                # convected rate V·y' is not a material velocity: η = ẏ/V − ψ with the absolute yaw
+                # is exact to first order), the flexible rail's deflection rate u̇ is; vertically
+                # the convected rate V·z' stands in for the longitudinal rail slope that the FMU's
+                # cross-section geometry does not see, so that a wheel following its rail has no
+                # normal velocity
+                u[f"rail.{side}.vy"] = self.rail_udot[j, c]
                 u[f"rail.{side}.vz"] = rails1[j, 2 + c]
                 u[f"rail.{side}.roll"] = 0.0
                 u[f"rail.{side}.rollRate"] = 0.0
@@ -369,6 +379,22 @@ class CoSimulation:
             ctx.stiffness, ctx.q0 = k, q.copy()
             ctx.rail_rate = 0.5 * (rails1[:, 0] + rails1[:, 1])
 
+    def attach_rails(self, ctx, x, outs):
+        """The flexible rails' share of the step: the held lateral force of each wheel, its creep
+        damping D = f22·(N/N0)^(2/3)/V on the rail's lateral velocity (always used: the massless
+        rail needs it, `VehicleModel.rail_velocity`), the rails' state at t0."""
+        from standin import StandInParams
+
+        sp = StandInParams()
+        m = self.model
+        ctx.fy_wheel = np.array([[o["left.Fy"], o["right.Fy"]] for o in outs])
+        n = np.array([[max(o.get(f"{s}.N", o[f"{s}.Fz"]), 0.0) for s in ("left", "right")] for o in outs])
+        ctx.rail_creep_damping = sp.f22 * (n / sp.reference_load) ** (2 / 3) / abs(self.cfg.speed)
+        ctx.rail_udot0 = self.rail_udot.copy()
+        ctx.rail_u0 = m.rail_deflection(x).copy()
+        if ctx.v0 is None:
+            ctx.v0 = m.split(x)[1].copy()
+
     def update_arms(self, outs, x):
         """Lateral distances of the contact points from the wheelset centres (N-weighted patches)."""
         q = self.model.split(x)[0]
@@ -406,10 +432,11 @@ class CoSimulation:
 
     @property
     def atol(self) -> np.ndarray:
-        """Absolute tolerances per state: 1e-9 m/rad, 1e-7 m/s, 1e-6 rad/s, 1e-9 m strokes."""
+        """Absolute tolerances per state: 1e-9 m/rad, 1e-7 m/s, 1e-6 rad/s, 1e-9 m strokes and
+        rail deflections."""
         m = self.model
         return np.concatenate([np.full(m.nf, 1e-9), np.full(m.nf, 1e-7), np.full(N_WS, 1e-6),
-                               np.full(m.d_yaw.shape[0], 1e-9)])
+                               np.full(m.d_yaw.shape[0], 1e-9), np.full(2 * N_WS, 1e-9)])
 
     # -- the run
     def _comm_step(self, t: float, h: float, x: np.ndarray, shadow_h: float, record: bool):
@@ -449,10 +476,12 @@ class CoSimulation:
             self.attach_jacobian(ctx, x, outs, r1, with_positions=cfg.coupling == "jacobian")
         elif cfg.coupling != "zoh":
             raise ValueError(f"unknown coupling {cfg.coupling!r}")
+        self.attach_rails(ctx, x, outs)
         if record:
             self.rows.append(self._row(t, xs[0], x_prev, ins, outs, loads))
         tic = time.perf_counter()
         x, nf_ = self.integrate_step(x, ctx, t, h)
+        self.rail_udot = m.rail_velocity(t + h, x, ctx)
         self.t_ode += time.perf_counter() - tic
         self.nfev += nf_
         if not np.all(np.isfinite(x)):
@@ -475,7 +504,7 @@ class CoSimulation:
         return {"n": n, "x": x.copy(), "fy": self.fy_prev.copy(), "arms": self.arms.copy(),
                 "oz": self.offset_z.copy(), "or": self.offset_roll.copy(),
                 "tg": self.tgamma_sum.copy(), "tgs": self.tgamma_sum_shadow.copy(),
-                "rows": len(self.rows),
+                "udot": self.rail_udot.copy(), "rows": len(self.rows),
                 "fmu": [u.fmu.getFMUstate() for u in self.units + self.shadows]}
 
     def _restore(self, snap: dict) -> np.ndarray:
@@ -484,8 +513,36 @@ class CoSimulation:
         self.fy_prev[:], self.arms[:] = snap["fy"], snap["arms"]
         self.offset_z[:], self.offset_roll[:] = snap["oz"], snap["or"]
         self.tgamma_sum[:], self.tgamma_sum_shadow[:] = snap["tg"], snap["tgs"]
+        self.rail_udot[:] = snap["udot"]
         del self.rows[snap["rows"]:]
         return snap["x"].copy()
+
+    def save_state(self, x: np.ndarray) -> dict:
+        """Debugging aid: a picklable state of the run at the current base step (call it between
+        base steps, e.g. from a subclass's _comm_step): the car, the coupling memory and the
+        serialized FMU states (fmi2SerializeFMUstate). `sim.resume = state` before `run()`
+        continues from it."""
+        n, flange_until = self._loop
+        fmus = []
+        for u in self.units + self.shadows:
+            st = u.fmu.getFMUstate()
+            fmus.append(bytes(u.fmu.serializeFMUstate(st)))
+            u.fmu.freeFMUstate(st)
+        return {"n": n, "flange_until": flange_until, "x": x.copy(), "fy": self.fy_prev.copy(),
+                "arms": self.arms.copy(), "oz": self.offset_z.copy(), "or": self.offset_roll.copy(),
+                "tg": self.tgamma_sum.copy(), "tgs": self.tgamma_sum_shadow.copy(),
+                "udot": self.rail_udot.copy(), "fmu": fmus}
+
+    def load_state(self, st: dict):
+        for u, b in zip(self.units + self.shadows, st["fmu"]):
+            s = u.fmu.deSerializeFMUstate(b)
+            u.fmu.setFMUstate(s)
+            u.fmu.freeFMUstate(s)
+        self.fy_prev[:], self.arms[:] = st["fy"], st["arms"]
+        self.offset_z[:], self.offset_roll[:] = st["oz"], st["or"]
+        self.tgamma_sum[:], self.tgamma_sum_shadow[:] = st["tg"], st["tgs"]
+        self.rail_udot[:] = st["udot"]
+        return st["x"].copy(), st["n"], st["flange_until"]
 
     def _free(self, snap: dict):
         for u, s in zip(self.units + self.shadows, snap["fmu"]):
@@ -504,7 +561,7 @@ class CoSimulation:
         h = cfg.step
         n_steps = int(round(cfg.distance / cfg.speed / h))
         if self.shadows:  # whole shadow steps: every unit covers the same distance
-            n_steps = k_sh * int(np.ceil(n_steps / k_sh))
+            n_steps = k_sh * max(1, n_steps // k_sh)   # whole shadow steps within the track
         columns = self._columns()
         self.rows = []
         self.t_fmu = self.t_ode = self.t_shadow = 0.0
@@ -527,10 +584,18 @@ class CoSimulation:
         self.substeps = self.flange_episodes = 0
         self.refinements = []
         n = 0
+        if getattr(self, "resume", None) is not None:  # debugging: continue from save_state()
+            x, n, flange_until = self.load_state(self.resume)
         while n < n_steps:
-            if can_refine and n % k_sh == 0:
+            self._loop = (n, flange_until)
+            # a snapshot at every base step, whatever the shadows' rhythm: a shadow's state at n
+            # already includes its step of k_sh·h taken at the last multiple of k_sh (with the same
+            # inputs a repetition from n would give it), so any base step is a valid restart. (Only
+            # at n % k_sh == 0, a large --shadow-every left the ring empty after the first
+            # checkpoint and a refused step ended the run without any retry.)
+            if can_refine:
                 ring.append(self._snapshot(n, x))
-                if len(ring) > max(1, cfg.rollback_steps // k_sh + 1):
+                if len(ring) > max(1, cfg.rollback_steps + 1):
                     self._free(ring.pop(0))
             if n >= refine_until:
                 level = 1
@@ -559,8 +624,7 @@ class CoSimulation:
                     for s in ring[1:]:
                         self._free(s)
                     ring = [snap]
-                    span = 2 * max(cfg.rollback_steps, k_sh)
-                    refine_until = snap["n"] + k_sh * int(np.ceil(span / k_sh))
+                    refine_until = snap["n"] + 2 * max(cfg.rollback_steps, 1)
                     self.refinements.append({"t": t_fail, "x_m": cfg.x_start + cfg.speed * t_fail,
                                              "back_to_t": snap["n"] * h, "substeps": level,
                                              "reason": str(exc).splitlines()[0][:160]})
@@ -612,7 +676,8 @@ class CoSimulation:
             cols += [f"ws{j}.{q}" for q in ("y", "yrel", "yaw", "omega", "z", "roll", "load.left",
                                             "load.right", "Fy.left", "Fy.right", "Fx.left",
                                             "Fx.right", "Fz.left", "Fz.right", "Mz", "Tgamma.left",
-                                            "Tgamma.right", "rail.left.y", "rail.left.z")]
+                                            "Tgamma.right", "rail.left.y", "rail.left.z",
+                                            "railDy.left", "railDy.right")]
         for b in ("car", "bogie1", "bogie2"):
             cols += [f"{b}.{s}" for s in ("y", "z", "roll", "pitch", "yaw")]
         cols += ["car.ay"]
@@ -621,6 +686,7 @@ class CoSimulation:
     def _row(self, t, x_car, x, ins, outs, loads) -> list:
         m = self.model
         q, v, omega, _ = m.split(x)
+        u_rail = m.rail_deflection(x)
         row = [t, x_car]
         for j, (u, o) in enumerate(zip(ins, outs)):
             yrel = u["ws.y"] - 0.5 * (u["rail.left.y"] + u["rail.right.y"])
@@ -629,7 +695,7 @@ class CoSimulation:
                     loads[j, 0], loads[j, 1], o["left.Fy"], o["right.Fy"], o["left.Fx"],
                     o["right.Fx"], o["left.Fz"], o["right.Fz"], o["left.Mz"] + o["right.Mz"],
                     o.get("left.Tgamma", np.nan), o.get("right.Tgamma", np.nan),
-                    u["rail.left.y"], u["rail.left.z"]]
+                    u["rail.left.y"], u["rail.left.z"], u_rail[j, 0], u_rail[j, 1]]
         for b in range(3):
             row += [q[m.free_index[m.dof(b, s)]] for s in ("y", "z", "roll", "pitch", "yaw")]
         row.append(self._car_lateral_acc(x))

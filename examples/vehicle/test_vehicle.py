@@ -140,6 +140,35 @@ def test_static_equilibrium_stays_put():
     assert np.abs(res.col("car.y")).max() < 1e-12 and np.abs(res.col("ws1.y")).max() < 1e-12
 
 
+def test_flexible_rail_deflects_away_from_the_wheel_by_force_over_stiffness():
+    """A wheel pressing its left rail outward (rail on wheel F_y = −40 kN) and the right rail
+    inward (+10 kN): the massless rails settle at u = −F_y/k_r (left +0.755 mm, right −0.189 mm)
+    with the time constant (c_r + D)/k_r; k_r = 0 is the rigid track."""
+    from scipy.integrate import solve_ivp
+    from vehicle import StepInputs
+    p = VehicleParams()
+    m = VehicleModel(p)
+    x0 = m.initial_state(V / 0.43)
+    ctx = StepInputs(0.0, np.zeros(m.nf), np.zeros(N_WS), np.zeros(2 * N_WS), np.zeros(2 * N_WS),
+                     np.zeros(2 * N_WS))
+    ctx.fy_wheel = np.tile([-40e3, 10e3], (N_WS, 1))
+    ctx.rail_creep_damping = np.full((N_WS, 2), 1.2e5)
+    ctx.v0 = np.zeros(m.nf)
+    tau = (p.rail_lateral_damping + 1.2e5) / p.rail_lateral_stiffness
+    sol = solve_ivp(lambda t, y: np.concatenate([np.zeros(m.n_state - 2 * N_WS),
+                                                 m.rail_velocity(t, y, ctx).ravel()]),
+                    (0.0, 12 * tau), x0, rtol=1e-9, atol=1e-12)
+    u = m.rail_deflection(sol.y[:, -1])
+    assert np.allclose(u[:, 0], 40e3 / p.rail_lateral_stiffness, rtol=1e-4)
+    assert np.allclose(u[:, 1], -10e3 / p.rail_lateral_stiffness, rtol=1e-4)
+    u_tau = m.rail_deflection(solve_ivp(lambda t, y: np.concatenate(
+        [np.zeros(m.n_state - 2 * N_WS), m.rail_velocity(t, y, ctx).ravel()]), (0.0, tau), x0,
+        rtol=1e-9, atol=1e-12).y[:, -1])
+    assert u_tau[0, 0] / u[0, 0] == pytest.approx(1 - np.exp(-1), rel=1e-3)
+    rigid = VehicleModel(VehicleParams(rail_lateral_stiffness=0.0))
+    assert not rigid.rail_velocity(0.0, x0, ctx).any()
+
+
 # the FMU's coefficients for LMA on CHN60 at the centred pose (hunting.py prints them)
 LIN_LMA = (0.0256, 1.125e7, 9.95e6, 0.4298, 67.8e3)
 

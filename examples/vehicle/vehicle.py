@@ -13,7 +13,12 @@ Degrees of freedom (each body has the six slots x, y, z, φ, θ, ψ; x is not mo
   solve), so the ≈ 170 Hz wheelset-on-contact-spring mode is not a state of the ODE (the coupling
   choice of docs/vehicle-run.md §4); the wheel loads follow from the wheelset's vertical and roll
   equilibrium (`wheel_loads`);
-- wheelset spin ω (4, first order): I_y ω̇ = My (the rails' torque about the axle); no traction.
+- wheelset spin ω (4, first order): I_y ω̇ = My (the rails' torque about the axle); no traction;
+- the lateral deflection u of each rail under each wheel (8, first order): a massless rail on a
+  lateral spring–damper, c_r·u̇ + k_r·u = −F_y (the wheel's lateral force on the rail) — the
+  track's lateral flexibility, which a rigid wheelset needs at a flange contact (without it the
+  flange is a wall ≈ 0.4 mm wide with ≈ 3e9 N/m and a wheelset arriving at 0.2 m/s climbs it;
+  docs/vehicle-run.md §4.3). k_r = 0 makes the track rigid.
 
 Suspension: linear spring–dampers between attachment points (small-angle kinematics u = t + θ × r),
 an anti-roll bar per bogie, yaw dampers as Maxwell elements (series stiffness + bilinear blow-off
@@ -73,6 +78,9 @@ class VehicleParams:
     anti_roll: float = 2.5e6             # N·m/rad per bogie
     yaw_damper: tuple = (250e3, 250e3 / 15, 0.012)  # N·s/m first stage, second stage; blow-off speed m/s
     yaw_damper_series: float = 6e6       # N/m, series (end-mount) stiffness of each yaw damper
+    # ---- track: lateral flexibility of each rail at a wheel (massless rail; 0: rigid track)
+    rail_lateral_stiffness: float = 53e6  # N/m
+    rail_lateral_damping: float = 66e3    # N·s/m
 
     @property
     def total_mass(self) -> float:
@@ -123,6 +131,12 @@ PARAMETER_SOURCES = {
     "yaw_damper_series": "6 MN/m ASSUMED (MPE2019: 10 MN/m; Maxwell element), chosen with the damping "
                          "by the linear study",
     "car_mass": "derived: 8·73.5 kN/g − 2 bogies − 4 wheelsets",
+    "rail_lateral_stiffness": "derived (assumed inputs): CHN60 lateral bending stiffness E·I_z = 2.1e11 Pa · 524 cm⁴ "
+                              "on a continuous lateral foundation of fasteners 30 MN/m every 0.625 m (typical "
+                              "ballastless-track values, assumed): point-load stiffness 8·E·I_z·β³ = 53 MN/m "
+                              "(β = (k_f/(4 E I_z))^¼ = 1.82 1/m)",
+    "rail_lateral_damping": "derived (assumed inputs): fastener damping 60 kN·s/m every 0.625 m, in the "
+                            "foundation's ratio c_f/k_f = 1.25 ms: 66 kN·s/m",
 }
 
 
@@ -309,8 +323,8 @@ class VehicleModel:
     # ---------------------------------------------------------------- states and equations
     @property
     def n_state(self) -> int:
-        """[q_free (nf), v_free (nf), ω (4), yaw-damper strokes (4)]."""
-        return 2 * self.nf + N_WS + self.d_yaw.shape[0]
+        """[q_free (nf), v_free (nf), ω (4), yaw-damper strokes (4), rail deflections (8)]."""
+        return 2 * self.nf + N_WS + self.d_yaw.shape[0] + 2 * N_WS
 
     def initial_state(self, omega0: float, ws_y0: float = 0.0) -> np.ndarray:
         """Static equilibrium, rolling at ω0, optionally every wheelset shifted by ws_y0."""
@@ -321,8 +335,32 @@ class VehicleModel:
 
     def split(self, x: np.ndarray):
         """(q_free, v_free, ω, strokes) views of a state vector."""
-        nf = self.nf
-        return x[:nf], x[nf:2 * nf], x[2 * nf:2 * nf + N_WS], x[2 * nf + N_WS:]
+        nf, nd = self.nf, self.d_yaw.shape[0]
+        return x[:nf], x[nf:2 * nf], x[2 * nf:2 * nf + N_WS], x[2 * nf + N_WS:2 * nf + N_WS + nd]
+
+    def rail_deflection(self, x: np.ndarray) -> np.ndarray:
+        """(4, 2) lateral deflection u of the rails [left, right] under each wheelset (m, +y)."""
+        return x[self.n_state - 2 * N_WS:].reshape(N_WS, 2)
+
+    def rail_velocity(self, t: float, x: np.ndarray, ctx: "StepInputs") -> np.ndarray:
+        """(4, 2) u̇ of the massless rails: c_r·u̇ + k_r·u = −F_y(on the wheel), with the held force
+        varied inside the step by its lateral creep damping D = f22/V per wheel on the relative
+        velocity (F_y = F_y,n − D·(ẏ_w − ẏ_w,n) + D·(u̇ − u̇_n)), solved for u̇. The D term is not
+        optional: held, it would make the massless rail's update a fixed-point iteration of gain
+        D/c_r ≈ 1.8 (unstable)."""
+        p = self.p
+        if p.rail_lateral_stiffness <= 0.0:
+            return np.zeros((N_WS, 2))
+        u = self.rail_deflection(x)
+        v = x[self.nf:2 * self.nf]
+        rhs = -p.rail_lateral_stiffness * u - ctx.fy_wheel
+        den = np.full((N_WS, 2), p.rail_lateral_damping)
+        if ctx.rail_creep_damping is not None:
+            d = ctx.rail_creep_damping
+            dv = (v[self.i_ws_y] - ctx.v0[self.i_ws_y])[:, None]
+            rhs = rhs + d * (dv + ctx.rail_udot0)
+            den = den + d
+        return rhs / den
 
     def rhs(self, t: float, x: np.ndarray, ctx: "StepInputs") -> np.ndarray:
         """dx/dt with the contact forces of `ctx` held constant over the communication step and the
@@ -331,6 +369,9 @@ class VehicleModel:
         qp, vp = ctx.prescribed(t)
         force = ctx.f_contact - self.k_ff @ q - self.c_ff @ v - self.k_fp @ qp - self.c_fp @ vp
         spin_torque = ctx.spin_torque
+        udot = self.rail_velocity(t, x, ctx)
+        if ctx.rail_creep_damping is not None:  # the rails' motion in the lateral creepage
+            force[self.i_ws_y] += (ctx.rail_creep_damping * (udot - ctx.rail_udot0)).sum(axis=1)
         if ctx.damping is not None:  # interface-Jacobian correction of the held contact forces
             force = force + ctx.damping * (v - ctx.v0)
             # the prescribed roll rate enters the lateral creepage as r·φ̇/V
@@ -339,13 +380,14 @@ class VehicleModel:
             if ctx.stiffness is not None:
                 dq = q - ctx.q0
                 dq[self.i_ws_y] -= ctx.rail_rate * (t - ctx.t0)  # shift relative to the rails
+                dq[self.i_ws_y] -= 0.5 * (self.rail_deflection(x) - ctx.rail_u0).sum(axis=1)
                 force = force + ctx.stiffness @ dq
         f_yaw = self.p.yaw_damper_series * (self.d_yaw @ q - stroke)
         force -= self.d_yaw.T @ f_yaw
         iy = self.p.wheelset_inertia[1]
         force[self.i_ws_yaw] -= iy * omega * vp[1::2]   # gyroscopic: −I_y ω φ̇
         acc = self.minv_f * force
-        return np.concatenate([v, acc, spin_torque / iy, self.yaw_damper_rate(f_yaw)])
+        return np.concatenate([v, acc, spin_torque / iy, self.yaw_damper_rate(f_yaw), udot.ravel()])
 
     def wheel_loads(self, x: np.ndarray, ctx: "StepInputs", fy_total: np.ndarray,
                     arms: np.ndarray) -> np.ndarray:
@@ -436,6 +478,11 @@ class StepInputs:
     stiffness: np.ndarray | None = None  # (nf, nf) ∂F/∂q (wheelset y, yaw blocks)
     q0: np.ndarray | None = None
     rail_rate: np.ndarray | None = None  # (4,) rate of the mean rail lateral position, m/s
+    # the flexible rails: the held lateral force of each wheel and its creep damping on the rails
+    fy_wheel: np.ndarray = field(default_factory=lambda: np.zeros((N_WS, 2)))  # (4, 2) rail on wheel, N
+    rail_creep_damping: np.ndarray | None = None  # (4, 2) D = f22/V per wheel, N·s/m
+    rail_udot0: np.ndarray = field(default_factory=lambda: np.zeros((N_WS, 2)))  # u̇ at t0
+    rail_u0: np.ndarray = field(default_factory=lambda: np.zeros((N_WS, 2)))     # u at t0
 
     def prescribed(self, t: float):
         """Prescribed coordinates and velocities at t (second-order Taylor from t0)."""

@@ -194,7 +194,9 @@ def run_statistics(res, speed, settle_m, static_load) -> dict:
     fz = np.array([res.col(f"ws{j}.Fz.{s}")[w] for j in range(1, N_WS + 1) for s in ("left", "right")])
     fy = np.array([res.col(f"ws{j}.Fy.{s}")[w] for j in range(1, N_WS + 1) for s in ("left", "right")])
     yrel = np.array([res.col(f"ws{j}.yrel")[w] for j in range(1, N_WS + 1)])
-    return {"wheel_load_mean_N": float(loads.mean()),
+    rail = np.array([res.col(f"ws{j}.railDy.{s}")[w] for j in range(1, N_WS + 1) for s in ("left", "right")])
+    return {"rail_deflection_rms_mm": float(1e3 * np.sqrt(np.mean(rail ** 2))),
+            "rail_deflection_max_mm": float(1e3 * np.abs(rail).max()),"wheel_load_mean_N": float(loads.mean()),
             "wheel_load_mean_rel_static": float(loads.mean() / static_load - 1),
             "wheel_load_mean_per_wheel_N": loads.mean(axis=1).tolist(),
             "fmu_Fz_mean_N": float(fz.mean()),
@@ -460,6 +462,9 @@ def print_summary(summary: dict):
         print(f"    lateral motion rel. to the track: RMS {', '.join(f'{v:.2f}' for v in st['yrel_rms_mm'])} mm, "
               f"max {max(st['yrel_max_mm']):.2f} mm, beyond 7 mm {st['time_beyond_7mm_percent']:.3f} % of the time, "
               f"Y/Q max {st['YQ_max']:.3f}")
+        if "rail_deflection_max_mm" in st:
+            print(f"    rail lateral deflection: RMS {st['rail_deflection_rms_mm']:.3f} mm, "
+                  f"max {st['rail_deflection_max_mm']:.3f} mm")
         if f:
             print(f"    10 000 km: peak W_P {f['peak_W_P_mm']:.4f} mm at {f['y_peak_W_P_mm']:.1f} mm, "
                   f"W_C {f['peak_W_C_mm']:.4f} mm at {f['y_peak_W_C_mm']:.1f} mm; tread max W_C "
