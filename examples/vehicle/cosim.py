@@ -2,7 +2,7 @@
 WheelRailWear FMU (FMI 2.0 co-simulation, through fmpy) or, while the FMU does not exist, the
 Python stand-in (standin.py). The loop drives the FMU the way a multibody host would.
 
-Coupling (docs/vehicle-run.md §4 gives the reasons and the step study):
+Coupling (docs/vehicle-run.md §4 gives the reasons, §5 the step study):
 - `normalMode = prescribedLoad`: the FMU solves each wheelset's z and roll quasi-statically so that
   each wheel carries the load the vehicle model asks for; the wheel loads come from the wheelset's
   vertical and roll equilibrium (VehicleModel.wheel_loads). The stiff (≈1e9 N/m) normal contact is
@@ -235,9 +235,9 @@ class RunConfig:
     shadow_every: int = 1           # shadow units are stepped every n-th step (with n·h)
     checkpoint_every_m: float = 0.0  # m between on_checkpoint calls (0: none)
     checkpoint_first_m: float = 0.0  # m of the first on_checkpoint call (0: checkpoint_every_m)
-    refine: int = 1                 # > 1: a refused step is repeated from rollback_steps back with h/refine
+    refine: int = 4                 # > 1: a refused step is repeated from rollback_steps back with h/refine
     refine_max: int = 64            # the finest substep is h/refine_max
-    flange_substeps: int = 1        # > 1: while a wheel touches its flange, substeps h/flange_substeps
+    flange_substeps: int = 16       # > 1: while a wheel touches its flange, substeps h/flange_substeps
     flange_hold_steps: int = 20     # base steps the flange substeps last after the last flange contact
     flange_angle: float = 0.15      # rad: a patch steeper than this counts as a flange contact
     rollback_steps: int = 10        # base steps kept (FMU states) for the rollback

@@ -80,7 +80,7 @@ class VehicleParams:
     yaw_damper_series: float = 6e6       # N/m, series (end-mount) stiffness of each yaw damper
     # ---- track: lateral flexibility of each rail at a wheel (massless rail; 0: rigid track)
     rail_lateral_stiffness: float = 53e6  # N/m
-    rail_lateral_damping: float = 66e3    # N·s/m
+    rail_lateral_damping: float = 66e3    # N·s/m (assumed; see PARAMETER_SOURCES)
 
     @property
     def total_mass(self) -> float:
@@ -135,8 +135,11 @@ PARAMETER_SOURCES = {
                               "on a continuous lateral foundation of fasteners 30 MN/m every 0.625 m (typical "
                               "ballastless-track values, assumed): point-load stiffness 8·E·I_z·β³ = 53 MN/m "
                               "(β = (k_f/(4 E I_z))^¼ = 1.82 1/m)",
-    "rail_lateral_damping": "derived (assumed inputs): fastener damping 60 kN·s/m every 0.625 m, in the "
-                            "foundation's ratio c_f/k_f = 1.25 ms: 66 kN·s/m",
+    "rail_lateral_damping": "ASSUMED 66 kN·s/m. With a fastener damping of 60 kN·s/m every 0.625 m (assumed) "
+                            "the foundation's ratio c_f/k_f = 2 ms and the point-load scaling k_f^(3/4) give "
+                            "0.75 · 2 ms · 53 MN/m = 79 kN·s/m; 66 came from an arithmetic slip in the first "
+                            "derivation and is kept because the documented runs used it (docs/vehicle-run.md "
+                            "§3.2 measures the effect of 79)",
 }
 
 
@@ -176,6 +179,8 @@ class VehicleModel:
         self._partition(k_all, c_all)
         self._yaw_dampers()
         self.w_axle = 2.0 * p.static_wheel_load
+        if p.rail_lateral_stiffness > 0.0 and p.rail_lateral_damping <= 0.0:
+            raise ValueError("flexible rails need a positive rail_lateral_damping (the rail is massless)")
 
     # ---------------------------------------------------------------- geometry and assembly
     def _place_bodies(self):
@@ -357,8 +362,9 @@ class VehicleModel:
         den = np.full((N_WS, 2), p.rail_lateral_damping)
         if ctx.rail_creep_damping is not None:
             d = ctx.rail_creep_damping
-            dv = (v[self.i_ws_y] - ctx.v0[self.i_ws_y])[:, None]
-            rhs = rhs + d * (dv + ctx.rail_udot0)
+            rhs = rhs + d * ctx.rail_udot0
+            if ctx.damping is not None:  # the wheelset's share, as in its own force (jacobian couplings)
+                rhs = rhs + d * (v[self.i_ws_y] - ctx.v0[self.i_ws_y])[:, None]
             den = den + d
         return rhs / den
 

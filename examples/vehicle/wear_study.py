@@ -71,7 +71,7 @@ def parse_args(argv=None):
                          "0.15 rad) and for 20 steps after, substeps h/n (default 16; 1: none)")
     ap.add_argument("--refine", type=int, default=4,
                     help="a step an FMU refuses (e.g. a hard flange contact) is repeated from 10 steps "
-                         "back with h/refine, then h/refine², down to h/16 (1: no retry; default 4)")
+                         "back with h/refine, then h/refine², down to h/64 (1: no retry; default 4)")
     ap.add_argument("--settle", type=float, default=100.0, help="m before the wear and the statistics count (default 100)")
     ap.add_argument("--jobs", type=int, default=min(2, os.cpu_count() or 1),
                     help="parallel processes (one per wheel type; default 2)")
