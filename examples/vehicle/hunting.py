@@ -190,29 +190,9 @@ def alignment_response(model: VehicleModel, speed: float, lin: tuple, level="low
 
 
 def state_matrix(model: VehicleModel, speed: float, lin: tuple) -> np.ndarray:
-    """The state matrix of VehicleModel.eigen_speed (same assembly), [q, v, strokes]."""
+    """VehicleModel.state_matrix with lin = (conicity, f11, f22, r0, k_grav); [q, v, strokes]."""
     lam, f11, f22, r0, kg = lin
-    p = model.p
-    a = p.contact_half_distance
-    k, c = model.k_ff.copy(), model.c_ff.copy()
-    for j in range(N_WS):
-        iy, ip = model.i_ws_y[j], model.i_ws_yaw[j]
-        c[iy, iy] += 2 * f22 / speed
-        k[iy, ip] += -2 * f22
-        k[iy, iy] += kg
-        c[ip, ip] += 2 * f11 * a * a / speed
-        k[ip, iy] += 2 * f11 * a * lam / r0
-    minv = np.diag(model.minv_f)
-    n, d = model.nf, model.d_yaw
-    nd, ks, c1 = d.shape[0], p.yaw_damper_series, p.yaw_damper[0]
-    amat = np.zeros((2 * n + nd, 2 * n + nd))
-    amat[:n, n:2 * n] = np.eye(n)
-    amat[n:2 * n, :n] = -minv @ (k + ks * d.T @ d)
-    amat[n:2 * n, n:2 * n] = -minv @ c
-    amat[n:2 * n, 2 * n:] = minv @ (ks * d.T)
-    amat[2 * n:, :n] = ks / c1 * d
-    amat[2 * n:, 2 * n:] = -ks / c1 * np.eye(nd)
-    return amat
+    return model.state_matrix(speed, lam, f11, f22, r0, kg)
 
 
 def mode_table(model: VehicleModel, speed: float, lin: tuple, count=8) -> list:

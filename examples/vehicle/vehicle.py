@@ -418,11 +418,11 @@ class VehicleModel:
         return np.column_stack([q_l, s_z - q_l])
 
     # ---------------------------------------------------------------- linear analysis
-    def eigen_speed(self, speed: float, conicity: float, f11: float, f22: float,
-                    r0: float, k_grav: float = 0.0) -> np.ndarray:
-        """Eigenvalues (1/s) of the model linearised about straight running with linear creep forces
-        (wheelset spin eliminated: free rolling), yaw dampers as linear Maxwell elements at their
-        first-stage damping. State [q, v, strokes]."""
+    def state_matrix(self, speed: float, conicity: float, f11: float, f22: float,
+                     r0: float, k_grav: float = 0.0) -> np.ndarray:
+        """The state matrix (1/s) of the model linearised about straight running with linear creep
+        forces (wheelset spin eliminated: free rolling), yaw dampers as linear Maxwell elements at
+        their first-stage damping. State [q, v, strokes]."""
         p = self.p
         a = p.contact_half_distance
         k = self.k_ff.copy()
@@ -444,7 +444,12 @@ class VehicleModel:
         amat[n:2 * n, 2 * n:] = minv @ (ks * d.T)
         amat[2 * n:, :n] = ks / c1 * d
         amat[2 * n:, 2 * n:] = -ks / c1 * np.eye(nd)
-        return np.linalg.eigvals(amat)
+        return amat
+
+    def eigen_speed(self, speed: float, conicity: float, f11: float, f22: float,
+                    r0: float, k_grav: float = 0.0) -> np.ndarray:
+        """Eigenvalues (1/s) of `state_matrix`."""
+        return np.linalg.eigvals(self.state_matrix(speed, conicity, f11, f22, r0, k_grav))
 
     def critical_speed(self, conicity: float, f11: float, f22: float, r0: float,
                        k_grav: float = 0.0, v_max: float = 250.0, dv: float = 0.5):
