@@ -14,22 +14,22 @@ use std::ffi::{CStr, CString, c_char, c_int};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::ptr;
 
-use super::instance::{Instance, LogFn, Snapshot, State, Status, allowed};
+use super::fmu_state;
+use super::instance::{Instance, LogFn, State, Status, allowed};
 use super::types::*;
 
 const MAGIC: u64 = 0x5752_5746_4d55_3230; // "WRWFMU20"
-const STATE_MAGIC: u64 = 0x5752_5753_5441_5445; // "WRWSTATE"
+/// FMI states of this standard (`fmu_state`: one implementation for FMI 2.0 and 3.0).
+const STATE_KIND: fmu_state::Kind = fmu_state::Kind {
+    magic: 0x5752_5753_5441_5445, // "WRWSTATE"
+    label: "FMUstate",
+    size_fn: "fmi2SerializedFMUstateSize",
+};
 
 /// What `fmi2Component` points to.
 struct Handle {
     magic: u64,
     inst: Instance,
-}
-
-/// What `fmi2FMUstate` points to.
-struct StateBox {
-    magic: u64,
-    snap: Snapshot,
 }
 
 /// The text of a panic payload.
@@ -121,7 +121,7 @@ pub(crate) unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]
     }
 }
 
-fn null_arg(inst: &Instance, func: &str, what: &str) -> Status {
+pub(crate) fn null_arg(inst: &Instance, func: &str, what: &str) -> Status {
     inst.error(func, &format!("argument {what} is a NULL pointer"))
 }
 
@@ -483,20 +483,6 @@ pub unsafe extern "C" fn fmi2SetString(
     }
 }
 
-/// The StateBox behind `s`, if it is one of ours.
-///
-/// # Safety
-/// `s` is NULL or a state from this library not yet freed.
-unsafe fn state_box<'a>(s: FmuState) -> Option<&'a mut StateBox> {
-    let b = s as *mut StateBox;
-    if b.is_null() {
-        return None;
-    }
-    // SAFETY: the caller's contract.
-    let b = unsafe { &mut *b };
-    (b.magic == STATE_MAGIC).then_some(b)
-}
-
 /// Save the instance's state (a new one, or into `*state` if it already holds one of ours).
 ///
 /// # Safety
@@ -505,26 +491,7 @@ unsafe fn state_box<'a>(s: FmuState) -> Option<&'a mut StateBox> {
 pub unsafe extern "C" fn fmi2GetFMUstate(c: Component, state: *mut FmuState) -> FmiStatus {
     const F: &str = "fmi2GetFMUstate";
     // SAFETY: the caller's contract.
-    unsafe {
-        call(c, F, |inst| {
-            if state.is_null() {
-                return null_arg(inst, F, "FMUstate");
-            }
-            if let Some(b) = state_box(*state) {
-                return inst.get_state_into(&mut b.snap);
-            }
-            match inst.get_state() {
-                Ok(snap) => {
-                    *state = Box::into_raw(Box::new(StateBox {
-                        magic: STATE_MAGIC,
-                        snap,
-                    })) as FmuState;
-                    Status::Ok
-                }
-                Err(s) => s,
-            }
-        })
-    }
+    unsafe { call(c, F, |inst| fmu_state::get(&STATE_KIND, inst, F, state)) }
 }
 
 /// Restore a saved state.
@@ -535,12 +502,7 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: Component, state: *mut FmuState) -> 
 pub unsafe extern "C" fn fmi2SetFMUstate(c: Component, state: FmuState) -> FmiStatus {
     const F: &str = "fmi2SetFMUstate";
     // SAFETY: the caller's contract.
-    unsafe {
-        call(c, F, |inst| match state_box(state) {
-            Some(b) => inst.set_state(&b.snap),
-            None => inst.error(F, "FMUstate is NULL or not a state of this FMU"),
-        })
-    }
+    unsafe { call(c, F, |inst| fmu_state::set(&STATE_KIND, inst, F, state)) }
 }
 
 /// Free a saved state and set `*state` to NULL (a NULL `*state` is ignored).
@@ -551,24 +513,7 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: Component, state: FmuState) -> FmiSt
 pub unsafe extern "C" fn fmi2FreeFMUstate(c: Component, state: *mut FmuState) -> FmiStatus {
     const F: &str = "fmi2FreeFMUstate";
     // SAFETY: the caller's contract.
-    unsafe {
-        call(c, F, |inst| {
-            if state.is_null() {
-                return null_arg(inst, F, "FMUstate");
-            }
-            if (*state).is_null() {
-                return Status::Ok;
-            }
-            if state_box(*state).is_none() {
-                return inst.error(F, "*FMUstate is not a state of this FMU (or freed twice)");
-            }
-            let mut b = Box::from_raw(*state as *mut StateBox);
-            b.magic = 0;
-            drop(b);
-            *state = ptr::null_mut();
-            Status::Ok
-        })
-    }
+    unsafe { call(c, F, |inst| fmu_state::free(&STATE_KIND, inst, F, state)) }
 }
 
 /// The size in bytes of a state's serialisation.
@@ -585,16 +530,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     // SAFETY: the caller's contract.
     unsafe {
         call(c, F, |inst| {
-            if size.is_null() {
-                return null_arg(inst, F, "size");
-            }
-            match state_box(state) {
-                Some(b) => {
-                    *size = inst.serialize(&b.snap).len();
-                    Status::Ok
-                }
-                None => inst.error(F, "FMUstate is NULL or not a state of this FMU"),
-            }
+            fmu_state::serialized_size(&STATE_KIND, inst, F, state, size)
         })
     }
 }
@@ -614,24 +550,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     // SAFETY: the caller's contract.
     unsafe {
         call(c, F, |inst| {
-            let Some(b) = state_box(state) else {
-                return inst.error(F, "FMUstate is NULL or not a state of this FMU");
-            };
-            let data = inst.serialize(&b.snap);
-            if size < data.len() {
-                return inst.error(
-                    F,
-                    &format!(
-                        "size = {size} bytes is too small: the state needs {} (fmi2SerializedFMUstateSize)",
-                        data.len()
-                    ),
-                );
-            }
-            let Some(out) = slice_mut(bytes as *mut u8, data.len()) else {
-                return null_arg(inst, F, "serializedState");
-            };
-            out.copy_from_slice(&data);
-            Status::Ok
+            fmu_state::serialize(&STATE_KIND, inst, F, state, bytes as *mut u8, size)
         })
     }
 }
@@ -652,29 +571,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     // SAFETY: the caller's contract.
     unsafe {
         call(c, F, |inst| {
-            if state.is_null() {
-                return null_arg(inst, F, "FMUstate");
-            }
-            let Some(data) = slice(bytes as *const u8, size) else {
-                return null_arg(inst, F, "serializedState");
-            };
-            if !inst.allowed(F, allowed::ANY) {
-                return Status::Error;
-            }
-            match inst.deserialize(data) {
-                Ok(snap) => {
-                    if let Some(b) = state_box(*state) {
-                        b.snap = snap;
-                    } else {
-                        *state = Box::into_raw(Box::new(StateBox {
-                            magic: STATE_MAGIC,
-                            snap,
-                        })) as FmuState;
-                    }
-                    Status::Ok
-                }
-                Err(e) => inst.error(F, &e),
-            }
+            fmu_state::deserialize(&STATE_KIND, inst, F, bytes as *const u8, size, state)
         })
     }
 }

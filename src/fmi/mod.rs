@@ -17,6 +17,7 @@
 pub mod config;
 pub mod description;
 pub mod export;
+pub(crate) mod fmu_state;
 pub mod host;
 pub mod instance;
 pub mod si;

@@ -22,21 +22,21 @@ use std::ptr;
 
 use super::types::*;
 use crate::fmi::export::{panic_text, slice, slice_mut, text};
-use crate::fmi::instance::{Api, Fmi3Type, Instance, LogFn, Snapshot, Status, allowed};
+use crate::fmi::fmu_state;
+use crate::fmi::instance::{Api, Fmi3Type, Instance, LogFn, Status, allowed};
 
 const MAGIC: u64 = 0x5752_5746_4d55_3330; // "WRWFMU30"
-const STATE_MAGIC: u64 = 0x5752_5753_5441_5433; // "WRWSTAT3"
+/// FMI states of this standard (`fmu_state`: one implementation for FMI 2.0 and 3.0).
+const STATE_KIND: fmu_state::Kind = fmu_state::Kind {
+    magic: 0x5752_5753_5441_5433, // "WRWSTAT3"
+    label: "FMUState",
+    size_fn: "fmi3SerializedFMUStateSize",
+};
 
 /// What `fmi3Instance` points to.
 struct Handle {
     magic: u64,
     inst: Instance,
-}
-
-/// What `fmi3FMUState` points to.
-struct StateBox {
-    magic: u64,
-    snap: Snapshot,
 }
 
 /// The instance behind `c`, if it is one of ours.
@@ -786,20 +786,6 @@ pub unsafe extern "C" fn fmi3GetVariableDependencies(
     }
 }
 
-/// The StateBox behind `s`, if it is one of ours.
-///
-/// # Safety
-/// `s` is NULL or a state from this library not yet freed.
-unsafe fn state_box<'a>(s: FmuState3) -> Option<&'a mut StateBox> {
-    let b = s as *mut StateBox;
-    if b.is_null() {
-        return None;
-    }
-    // SAFETY: the caller's contract.
-    let b = unsafe { &mut *b };
-    (b.magic == STATE_MAGIC).then_some(b)
-}
-
 /// Save the instance's state (a new one, or into `*state` if it already holds one of ours).
 ///
 /// # Safety
@@ -808,26 +794,7 @@ unsafe fn state_box<'a>(s: FmuState3) -> Option<&'a mut StateBox> {
 pub unsafe extern "C" fn fmi3GetFMUState(c: Instance3, state: *mut FmuState3) -> Status3 {
     const F: &str = "fmi3GetFMUState";
     // SAFETY: the caller's contract.
-    unsafe {
-        call(c, F, |inst| {
-            if state.is_null() {
-                return null_arg(inst, F, "FMUState");
-            }
-            if let Some(b) = state_box(*state) {
-                return inst.get_state_into(&mut b.snap);
-            }
-            match inst.get_state() {
-                Ok(snap) => {
-                    *state = Box::into_raw(Box::new(StateBox {
-                        magic: STATE_MAGIC,
-                        snap,
-                    })) as FmuState3;
-                    Status::Ok
-                }
-                Err(s) => s,
-            }
-        })
-    }
+    unsafe { call(c, F, |inst| fmu_state::get(&STATE_KIND, inst, F, state)) }
 }
 
 /// Restore a saved state.
@@ -838,12 +805,7 @@ pub unsafe extern "C" fn fmi3GetFMUState(c: Instance3, state: *mut FmuState3) ->
 pub unsafe extern "C" fn fmi3SetFMUState(c: Instance3, state: FmuState3) -> Status3 {
     const F: &str = "fmi3SetFMUState";
     // SAFETY: the caller's contract.
-    unsafe {
-        call(c, F, |inst| match state_box(state) {
-            Some(b) => inst.set_state(&b.snap),
-            None => inst.error(F, "FMUState is NULL or not a state of this FMU"),
-        })
-    }
+    unsafe { call(c, F, |inst| fmu_state::set(&STATE_KIND, inst, F, state)) }
 }
 
 /// Free a saved state and set `*state` to NULL (a NULL `*state` is ignored).
@@ -854,24 +816,7 @@ pub unsafe extern "C" fn fmi3SetFMUState(c: Instance3, state: FmuState3) -> Stat
 pub unsafe extern "C" fn fmi3FreeFMUState(c: Instance3, state: *mut FmuState3) -> Status3 {
     const F: &str = "fmi3FreeFMUState";
     // SAFETY: the caller's contract.
-    unsafe {
-        call(c, F, |inst| {
-            if state.is_null() {
-                return null_arg(inst, F, "FMUState");
-            }
-            if (*state).is_null() {
-                return Status::Ok;
-            }
-            if state_box(*state).is_none() {
-                return inst.error(F, "*FMUState is not a state of this FMU (or freed twice)");
-            }
-            let mut b = Box::from_raw(*state as *mut StateBox);
-            b.magic = 0;
-            drop(b);
-            *state = ptr::null_mut();
-            Status::Ok
-        })
-    }
+    unsafe { call(c, F, |inst| fmu_state::free(&STATE_KIND, inst, F, state)) }
 }
 
 /// The size in bytes of a state's serialisation.
@@ -888,16 +833,7 @@ pub unsafe extern "C" fn fmi3SerializedFMUStateSize(
     // SAFETY: the caller's contract.
     unsafe {
         call(c, F, |inst| {
-            if size.is_null() {
-                return null_arg(inst, F, "size");
-            }
-            match state_box(state) {
-                Some(b) => {
-                    *size = inst.serialize(&b.snap).len();
-                    Status::Ok
-                }
-                None => inst.error(F, "FMUState is NULL or not a state of this FMU"),
-            }
+            fmu_state::serialized_size(&STATE_KIND, inst, F, state, size)
         })
     }
 }
@@ -917,24 +853,7 @@ pub unsafe extern "C" fn fmi3SerializeFMUState(
     // SAFETY: the caller's contract.
     unsafe {
         call(c, F, |inst| {
-            let Some(b) = state_box(state) else {
-                return inst.error(F, "FMUState is NULL or not a state of this FMU");
-            };
-            let data = inst.serialize(&b.snap);
-            if size < data.len() {
-                return inst.error(
-                    F,
-                    &format!(
-                        "size = {size} bytes is too small: the state needs {} (fmi3SerializedFMUStateSize)",
-                        data.len()
-                    ),
-                );
-            }
-            let Some(out) = slice_mut(bytes, data.len()) else {
-                return null_arg(inst, F, "serializedState");
-            };
-            out.copy_from_slice(&data);
-            Status::Ok
+            fmu_state::serialize(&STATE_KIND, inst, F, state, bytes, size)
         })
     }
 }
@@ -955,29 +874,7 @@ pub unsafe extern "C" fn fmi3DeserializeFMUState(
     // SAFETY: the caller's contract.
     unsafe {
         call(c, F, |inst| {
-            if state.is_null() {
-                return null_arg(inst, F, "FMUState");
-            }
-            let Some(data) = slice(bytes, size) else {
-                return null_arg(inst, F, "serializedState");
-            };
-            if !inst.allowed(F, allowed::ANY) {
-                return Status::Error;
-            }
-            match inst.deserialize(data) {
-                Ok(snap) => {
-                    if let Some(b) = state_box(*state) {
-                        b.snap = snap;
-                    } else {
-                        *state = Box::into_raw(Box::new(StateBox {
-                            magic: STATE_MAGIC,
-                            snap,
-                        })) as FmuState3;
-                    }
-                    Status::Ok
-                }
-                Err(e) => inst.error(F, &e),
-            }
+            fmu_state::deserialize(&STATE_KIND, inst, F, bytes, size, state)
         })
     }
 }
