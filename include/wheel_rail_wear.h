@@ -179,7 +179,8 @@
 #define WRW_USFD_AS_PUBLISHED 2
 
 /**
- * A model: opaque to C.
+ * A model: opaque to C. Its pointer is a live handle (crate::handle): looked up before use, held
+ * by one call at a time (a concurrent call on one model fails with a message).
  */
 typedef struct WrwModel WrwModel;
 
@@ -616,7 +617,7 @@ struct WrwModel *wrw_model_new(const struct WrwConfig *cfg);
  * its `WrwState` field — or a derailed wheelset); `out` is then zeroed.
  *
  * # Safety
- * `m` is NULL or a model from [`wrw_model_new`] not yet freed, used by one thread at a time;
+ * `m` is any pointer (it is looked up among the live models before use);
  * `state` and `out` are NULL or valid.
  */
 int32_t wrw_model_evaluate(struct WrwModel *m, const struct WrwState *state, struct WrwResult *out);

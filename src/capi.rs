@@ -14,7 +14,9 @@
 //! SI units throughout (m, N, Pa, rad, s), track frame x forward, y left, z up; index 0 is the
 //! left wheel or rail. Every function catches panics; a failure returns NULL or a negative
 //! number and leaves a message for [`wrw_last_error`], which is kept per thread (like `errno`):
-//! a model may be used from any thread, one call at a time; different models run in parallel.
+//! a model may be used from any thread, one call at a time (a call on a model that another call
+//! holds fails with a message; a pointer that is not a live model is refused before it is read:
+//! docs/robustness.md); different models run in parallel.
 //! An evaluation is stateless: it starts the quasi-static solves from the state's z, roll and
 //! ω, and patches are listed field side first as the core finds them (the FMU's patch numbering
 //! that persists from step to step is the FMU's own).
@@ -26,7 +28,7 @@
 //! revolutions turned) is the caller's (the FMU does it, see docs/fmu.md).
 
 use std::cell::RefCell;
-use std::ffi::{CStr, CString, c_char};
+use std::ffi::{CStr, CString, c_char, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::path::Path;
 use std::ptr;
@@ -35,8 +37,8 @@ use crate::fmi::config::{
     self, CONTACT_MODELS, Evaluator, NORMAL_MODES, OMEGA_MODES, Parameters, RIGID_SLIPS,
     TANGENTIAL_MODELS, TRACTION_BOUNDS, USFD_POLICIES, WEAR_DISTANCES, WEAR_LAWS, WEAR_SLIPS,
 };
-use crate::fmi::export::panic_text;
 pub use crate::fmi::si::{WrwPatch, WrwRail, WrwResult, WrwState, WrwWheel};
+use crate::handle::{self, Guard, panic_text};
 
 /// Status bit: an input was clamped (a negative wheel load taken as 0).
 pub const WRW_STATUS_CLAMPED: u32 = 1;
@@ -243,15 +245,22 @@ pub struct WrwConfig {
     pub tangential_model: i32,
 }
 
-/// A model: opaque to C.
+/// A model: opaque to C. Its pointer is a live handle (crate::handle): looked up before use, held
+/// by one call at a time (a concurrent call on one model fails with a message).
 pub struct WrwModel {
-    magic: u64,
     ev: Evaluator,
     /// Whether the last evaluation succeeded (its wear arrays are then readable).
     evaluated: bool,
 }
 
-const MODEL_MAGIC: u64 = 0x5752_574d_4f44_454c; // "WRWMODEL"
+/// The registry tag of models.
+const MODEL_TAG: u64 = 0x5752_574d_4f44_454c; // "WRWMODEL"
+
+/// The model behind `m`, held by this call, or the message naming `func`.
+fn model_of(func: &str, m: *const WrwModel) -> Result<Guard<WrwModel>, String> {
+    handle::acquire::<WrwModel>(m as *mut c_void, MODEL_TAG)
+        .map_err(|why| format!("{func}: called with {} model", why.words()))
+}
 
 thread_local! {
     static LAST_ERROR: RefCell<CString> = RefCell::new(CString::default());
@@ -464,11 +473,13 @@ pub unsafe extern "C" fn wrw_model_new(cfg: *const WrwConfig) -> *mut WrwModel {
         let (p, dir) = parameters(&c).map_err(|e| format!("wrw_model_new: {e}"))?;
         let dir = (!dir.is_empty()).then(|| Path::new(&dir).to_path_buf());
         let ev = Evaluator::new(&p, dir.as_deref()).map_err(|e| format!("wrw_model_new: {e}"))?;
-        Ok(Box::into_raw(Box::new(WrwModel {
-            magic: MODEL_MAGIC,
-            ev,
-            evaluated: false,
-        })))
+        Ok(handle::new(
+            MODEL_TAG,
+            WrwModel {
+                ev,
+                evaluated: false,
+            },
+        ) as *mut WrwModel)
     }));
     match r {
         Ok(Ok(m)) => m,
@@ -491,7 +502,7 @@ pub unsafe extern "C" fn wrw_model_new(cfg: *const WrwConfig) -> *mut WrwModel {
 /// its `WrwState` field — or a derailed wheelset); `out` is then zeroed.
 ///
 /// # Safety
-/// `m` is NULL or a model from [`wrw_model_new`] not yet freed, used by one thread at a time;
+/// `m` is any pointer (it is looked up among the live models before use);
 /// `state` and `out` are NULL or valid.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn wrw_model_evaluate(
@@ -508,14 +519,7 @@ pub unsafe extern "C" fn wrw_model_evaluate(
         if state.is_null() {
             return Err("wrw_model_evaluate: state is NULL".to_string());
         }
-        if m.is_null() {
-            return Err("wrw_model_evaluate: model is NULL".to_string());
-        }
-        // SAFETY: non-NULL, from wrw_model_new by the contract.
-        let model = unsafe { &mut *m };
-        if model.magic != MODEL_MAGIC {
-            return Err("wrw_model_evaluate: not a model (or freed)".to_string());
-        }
+        let mut model = model_of("wrw_model_evaluate", m)?;
         // SAFETY: non-NULL, valid by the contract.
         let st = unsafe { *state };
         model.evaluated = false;
@@ -567,14 +571,7 @@ unsafe fn grid_array(
     n: usize,
 ) -> i32 {
     let r = catch_unwind(AssertUnwindSafe(|| {
-        if m.is_null() {
-            return Err(format!("{func}: model is NULL"));
-        }
-        // SAFETY: non-NULL, from wrw_model_new by the contract.
-        let model = unsafe { &*m };
-        if model.magic != MODEL_MAGIC {
-            return Err(format!("{func}: not a model (or freed)"));
-        }
+        let model = model_of(func, m)?;
         let s = match side {
             0 | 1 => side as usize,
             _ => {
@@ -706,16 +703,13 @@ pub unsafe extern "C" fn wrw_model_free(m: *mut WrwModel) {
     if m.is_null() {
         return;
     }
-    // SAFETY: non-NULL; a model from wrw_model_new by the contract (the magic catches a double free
-    // of a still-mapped block).
-    if unsafe { (*m).magic } != MODEL_MAGIC {
-        set_error("wrw_model_free: not a model (or freed twice)");
-        return;
-    }
-    let _ = catch_unwind(AssertUnwindSafe(|| {
-        // SAFETY: from Box::into_raw in wrw_model_new, by the contract.
-        let mut b = unsafe { Box::from_raw(m) };
-        b.magic = 0;
-        drop(b);
+    let r = catch_unwind(AssertUnwindSafe(|| {
+        handle::destroy::<WrwModel>(m as *mut c_void, MODEL_TAG).map(drop)
     }));
+    if let Ok(Err(why)) = r {
+        set_error(&format!(
+            "wrw_model_free: called with {} model: not freed",
+            why.words()
+        ));
+    }
 }

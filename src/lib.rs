@@ -9,6 +9,8 @@ pub mod fmi;
 #[allow(unsafe_code)]
 pub mod fmi3;
 pub mod geometry;
+#[allow(unsafe_code)]
+pub mod handle;
 pub mod model;
 pub mod normal;
 pub mod profile;

@@ -581,3 +581,64 @@ fn a_tiny_time_drift_is_accepted_and_a_large_one_refused() {
     assert_eq!(c.do_step(t * (1.0 + 1e3 * TIME_TOLERANCE), 1e-4), 3);
     assert!(messages(&log).contains("is not the FMU's time"));
 }
+
+/// Two instances shared by two threads (the FMU is what is being tested for it: every call looks
+/// the instance up and holds it alone, so concurrent calls on one are refused, not raced).
+struct SharedFmu<'a>(Fmu<'a>);
+// SAFETY: only the FMU's exported functions touch the instance behind the pointer.
+unsafe impl Sync for SharedFmu<'_> {}
+
+impl<'a> SharedFmu<'a> {
+    /// The instance (a method, so that closures capture the Sync wrapper, not its field).
+    fn get(&self) -> &Fmu<'a> {
+        &self.0
+    }
+}
+
+/// Cases of four sequences each for the two-thread property.
+const TWO_THREAD_CASES: u32 = 150;
+
+#[test]
+fn fmi2_random_call_sequences_from_two_threads_on_shared_instances() {
+    let mut runner = proptest::test_runner::TestRunner::new(config(TWO_THREAD_CASES));
+    let (calls, refused) = (std::cell::Cell::new(0usize), std::cell::Cell::new(0usize));
+    let result = runner.run(
+        &(sequence(), sequence(), sequence(), sequence()),
+        |(a, b, c, d)| {
+            let log = Log::default();
+            let x = SharedFmu(Fmu::new("x", &log));
+            let y = SharedFmu(Fmu::new("y", &log));
+            prop_assert!(!x.0.is_null() && !y.0.is_null());
+            let (r1, r2) = std::thread::scope(|s| {
+                let one = s.spawn(|| -> Result<Vec<(String, i32)>, TestCaseError> {
+                    let mut v = run_fmi2(x.get(), &a)?;
+                    v.extend(run_fmi2(y.get(), &b)?);
+                    Ok(v)
+                });
+                let two = s.spawn(|| -> Result<Vec<(String, i32)>, TestCaseError> {
+                    let mut v = run_fmi2(y.get(), &c)?;
+                    v.extend(run_fmi2(x.get(), &d)?);
+                    Ok(v)
+                });
+                (one.join(), two.join())
+            });
+            for r in [r1, r2] {
+                let statuses = r.map_err(|_| TestCaseError::fail("a thread panicked"))??;
+                check(&statuses, &log)?;
+                calls.set(calls.get() + statuses.len());
+                refused.set(refused.get() + statuses.iter().filter(|s| s.1 == 3).count());
+            }
+            recovers_fmi2(&x.0)?;
+            recovers_fmi2(&y.0)?;
+            Ok(())
+        },
+    );
+    if let Err(e) = result {
+        panic!("two threads: {e}");
+    }
+    eprintln!(
+        "FMI 2.0, two threads on two shared instances: {} calls, {} of them fmi2Error (busy or refused); nothing crashed, every instance recovered",
+        calls.get(),
+        refused.get()
+    );
+}

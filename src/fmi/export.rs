@@ -9,7 +9,6 @@
 #![allow(unsafe_code)]
 #![allow(non_snake_case)]
 
-use std::any::Any;
 use std::ffi::{CStr, CString, c_char, c_int};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::ptr;
@@ -17,78 +16,49 @@ use std::ptr;
 use super::fmu_state;
 use super::instance::{Instance, LogFn, State, Status, allowed};
 use super::types::*;
+use crate::handle;
 
-const MAGIC: u64 = 0x5752_5746_4d55_3230; // "WRWFMU20"
+/// The registry tag of FMI 2.0 instances (crate::handle).
+const TAG: u64 = 0x5752_5746_4d55_3230; // "WRWFMU20"
 /// FMI states of this standard (`fmu_state`: one implementation for FMI 2.0 and 3.0).
 const STATE_KIND: fmu_state::Kind = fmu_state::Kind {
-    magic: 0x5752_5753_5441_5445, // "WRWSTATE"
+    tag: 0x5752_5753_5441_5445, // "WRWSTATE"
     label: "FMUstate",
     size_fn: "fmi2SerializedFMUstateSize",
 };
 
-/// What `fmi2Component` points to.
-struct Handle {
-    magic: u64,
-    inst: Instance,
-}
+pub use crate::handle::panic_text;
 
-/// The text of a panic payload.
-pub fn panic_text(p: &(dyn Any + Send)) -> String {
-    if let Some(s) = p.downcast_ref::<&str>() {
-        (*s).to_string()
-    } else if let Some(s) = p.downcast_ref::<String>() {
-        s.clone()
-    } else {
-        "a panic without a message".to_string()
-    }
-}
-
-/// The instance behind `c`, if it is one of ours.
+/// Run `f` on the instance behind `c` (looked up among the live instances, held by this call
+/// alone), catching panics.
 ///
 /// # Safety
-/// `c` is NULL or a pointer returned by [`fmi2Instantiate`] and not yet freed.
-unsafe fn handle<'a>(c: Component) -> Option<&'a mut Handle> {
-    let h = c as *mut Handle;
-    if h.is_null() {
-        return None;
-    }
-    // SAFETY: by the caller's contract c came from fmi2Instantiate.
-    let h = unsafe { &mut *h };
-    (h.magic == MAGIC).then_some(h)
-}
-
-/// Run `f` on the instance behind `c`, catching panics.
-///
-/// # Safety
-/// As [`handle`].
+/// None of its own (`c` may be any pointer); unsafe because the exports' closures read the raw
+/// argument pointers their callers vouch for.
 unsafe fn call(
     c: Component,
     func: &'static str,
     f: impl FnOnce(&mut Instance) -> Status,
 ) -> FmiStatus {
-    // SAFETY: forwarded contract.
-    let Some(h) = (unsafe { handle(c) }) else {
-        eprintln!(
-            "WheelRailWear: {func} called with {} fmi2Component: ignored (fmi2Error)",
-            if c.is_null() {
-                "a NULL"
-            } else {
-                "an invalid or freed"
-            }
-        );
-        return FMI2_ERROR;
-    };
-    if h.inst.logs_calls() {
-        h.inst.log_call(func);
-    }
-    match catch_unwind(AssertUnwindSafe(|| f(&mut h.inst))) {
-        Ok(s) => s as FmiStatus,
-        Err(p) => {
-            let what = panic_text(p.as_ref());
-            let _ = catch_unwind(AssertUnwindSafe(|| h.inst.on_panic(func, &what)));
+    handle::call(
+        c,
+        TAG,
+        |why| {
+            eprintln!(
+                "WheelRailWear: {func} called with {} fmi2Component: refused (fmi2Error)",
+                why.words()
+            );
             FMI2_ERROR
-        }
-    }
+        },
+        FMI2_ERROR,
+        |inst: &mut Instance| {
+            if inst.logs_calls() {
+                inst.log_call(func);
+            }
+            f(inst) as FmiStatus
+        },
+        |inst, what| inst.on_panic(func, what),
+    )
 }
 
 /// A slice from a C array; `None` when the pointer is NULL but `n` > 0.
@@ -224,7 +194,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
         // SAFETY: the caller's contract.
         let loc = unsafe { text(fmu_resource_location) };
         match Instance::new(&shown, &guid, loc.as_deref(), log, logging_on != 0) {
-            Ok(inst) => Box::into_raw(Box::new(Handle { magic: MAGIC, inst })) as Component,
+            Ok(inst) => handle::new(TAG, inst) as Component,
             Err((log, msg)) => fail(log, &msg),
         }
     }));
@@ -243,18 +213,16 @@ pub unsafe extern "C" fn fmi2Instantiate(
 /// `c` is NULL or an instance from [`fmi2Instantiate`] not yet freed; it is invalid afterwards.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2FreeInstance(c: Component) {
-    // SAFETY: the caller's contract.
-    if unsafe { handle(c) }.is_none() {
-        if !c.is_null() {
-            eprintln!("WheelRailWear: fmi2FreeInstance: not an instance (or freed twice): ignored");
-        }
+    if c.is_null() {
         return;
     }
     let _ = catch_unwind(AssertUnwindSafe(|| {
-        // SAFETY: c came from Box::into_raw in fmi2Instantiate and is freed once.
-        let mut b = unsafe { Box::from_raw(c as *mut Handle) };
-        b.magic = 0;
-        drop(b);
+        if let Err(why) = handle::destroy::<Instance>(c, TAG) {
+            eprintln!(
+                "WheelRailWear: fmi2FreeInstance called with {} fmi2Component: not freed",
+                why.words()
+            );
+        }
     }));
 }
 
@@ -833,6 +801,7 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
 /// # Safety
 /// `c` as in [`fmi2FreeInstance`].
 pub unsafe fn instance_state(c: Component) -> Option<State> {
-    // SAFETY: the caller's contract.
-    unsafe { handle(c) }.map(|h| h.inst.state())
+    handle::acquire::<Instance>(c, TAG)
+        .ok()
+        .map(|inst| inst.state())
 }

@@ -1,55 +1,43 @@
 //! The saved FMU states behind the FMI 2.0 `fmi2FMUstate` and FMI 3.0 `fmi3FMUState` pointers:
 //! one implementation of get, set, free, serialise and deserialise for both exports, which differ
-//! only in their names and in the magic that tells their states apart ([`Kind`]).
+//! only in their names and in the registry tag that tells their states apart ([`Kind`]). A state
+//! pointer is a live handle (crate::handle): looked up before use, held by one call at a time.
 
 use std::ffi::c_void;
 use std::ptr;
 
 use super::export::{null_arg, slice, slice_mut};
 use super::instance::{Instance, Snapshot, Status, allowed};
+use crate::handle::{self, Guard, Refused};
 
-/// What distinguishes the two standards' states: the magic of their boxes and the words of the
-/// messages.
+/// What distinguishes the two standards' states: the registry tag of their handles and the words
+/// of the messages.
 pub(crate) struct Kind {
-    /// First word of every box of this kind (a state of the other standard is refused).
-    pub magic: u64,
+    /// The registry tag of this kind's states (a state of the other standard is refused).
+    pub tag: u64,
     /// The argument's name in messages (`FMUstate`, `FMUState`).
     pub label: &'static str,
     /// The size function named when a buffer is too small.
     pub size_fn: &'static str,
 }
 
-/// What a state pointer points to.
-struct StateBox {
-    magic: u64,
-    snap: Snapshot,
-}
-
-/// The box behind `s`, if it is one of this kind.
-///
-/// # Safety
-/// `s` is NULL or a state from this library not yet freed.
-unsafe fn state_box<'a>(k: &Kind, s: *mut c_void) -> Option<&'a mut StateBox> {
-    let b = s as *mut StateBox;
-    if b.is_null() {
-        return None;
-    }
-    // SAFETY: the caller's contract.
-    let b = unsafe { &mut *b };
-    (b.magic == k.magic).then_some(b)
+/// The saved state behind `s`, held by this call.
+fn state_box(k: &Kind, s: *mut c_void) -> Result<Guard<Snapshot>, Refused> {
+    handle::acquire::<Snapshot>(s, k.tag)
 }
 
 fn new_box(k: &Kind, snap: Snapshot) -> *mut c_void {
-    Box::into_raw(Box::new(StateBox {
-        magic: k.magic,
-        snap,
-    })) as *mut c_void
+    handle::new(k.tag, snap)
 }
 
-fn not_ours(k: &Kind, inst: &Instance, func: &str) -> Status {
+fn not_ours(k: &Kind, inst: &Instance, func: &str, why: Refused) -> Status {
     inst.error(
         func,
-        &format!("{} is NULL or not a state of this FMU", k.label),
+        &format!(
+            "{} is {} state: not a live state of this FMU",
+            k.label,
+            why.words()
+        ),
     )
 }
 
@@ -68,8 +56,10 @@ pub(crate) unsafe fn get(
     }
     // SAFETY: the caller's contract.
     unsafe {
-        if let Some(b) = state_box(k, *state) {
-            return inst.get_state_into(&mut b.snap);
+        match state_box(k, *state) {
+            Ok(mut b) => return inst.get_state_into(&mut b),
+            Err(Refused::Busy) => return not_ours(k, inst, func, Refused::Busy),
+            Err(_) => {} // NULL (or not a state): a new one
         }
         match inst.get_state() {
             Ok(snap) => {
@@ -86,10 +76,9 @@ pub(crate) unsafe fn get(
 /// # Safety
 /// `state` is NULL or a state from this library.
 pub(crate) unsafe fn set(k: &Kind, inst: &mut Instance, func: &str, state: *mut c_void) -> Status {
-    // SAFETY: the caller's contract.
-    match unsafe { state_box(k, state) } {
-        Some(b) => inst.set_state(&b.snap),
-        None => not_ours(k, inst, func),
+    match state_box(k, state) {
+        Ok(b) => inst.set_state(&b),
+        Err(why) => not_ours(k, inst, func, why),
     }
 }
 
@@ -111,15 +100,12 @@ pub(crate) unsafe fn free(
         if (*state).is_null() {
             return Status::Ok;
         }
-        if state_box(k, *state).is_none() {
+        if let Err(why) = handle::destroy::<Snapshot>(*state, k.tag) {
             return inst.error(
                 func,
-                &format!("*{} is not a state of this FMU (or freed twice)", k.label),
+                &format!("*{} is {} state: not freed", k.label, why.words()),
             );
         }
-        let mut b = Box::from_raw(*state as *mut StateBox);
-        b.magic = 0;
-        drop(b);
         *state = ptr::null_mut();
     }
     Status::Ok
@@ -139,14 +125,13 @@ pub(crate) unsafe fn serialized_size(
     if size.is_null() {
         return null_arg(inst, func, "size");
     }
-    // SAFETY: the caller's contract.
-    match unsafe { state_box(k, state) } {
-        Some(b) => {
+    match state_box(k, state) {
+        Ok(b) => {
             // SAFETY: `size` is not NULL and writable by the caller's contract.
-            unsafe { *size = inst.serialize(&b.snap).len() };
+            unsafe { *size = inst.serialize(&b).len() };
             Status::Ok
         }
-        None => not_ours(k, inst, func),
+        Err(why) => not_ours(k, inst, func, why),
     }
 }
 
@@ -162,11 +147,11 @@ pub(crate) unsafe fn serialize(
     bytes: *mut u8,
     size: usize,
 ) -> Status {
-    // SAFETY: the caller's contract.
-    let Some(b) = (unsafe { state_box(k, state) }) else {
-        return not_ours(k, inst, func);
+    let b = match state_box(k, state) {
+        Ok(b) => b,
+        Err(why) => return not_ours(k, inst, func, why),
     };
-    let data = inst.serialize(&b.snap);
+    let data = inst.serialize(&b);
     if size < data.len() {
         return inst.error(
             func,
@@ -212,10 +197,10 @@ pub(crate) unsafe fn deserialize(
         Ok(snap) => {
             // SAFETY: the caller's contract.
             unsafe {
-                if let Some(b) = state_box(k, *state) {
-                    b.snap = snap;
-                } else {
-                    *state = new_box(k, snap);
+                match state_box(k, *state) {
+                    Ok(mut b) => *b = snap,
+                    Err(Refused::Busy) => return not_ours(k, inst, func, Refused::Busy),
+                    Err(_) => *state = new_box(k, snap),
                 }
             }
             Status::Ok

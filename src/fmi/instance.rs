@@ -294,8 +294,28 @@ pub struct Snapshot {
 const STATE_MAGIC: &[u8; 8] = b"WRWFMU2\0";
 /// 3 since the load solves' warm start (the creep forces' vertical parts) is saved; 4 since it
 /// keeps the inputs' z and roll of the solve it starts from, the load roots' derivative gains and
-/// the loads, stiffnesses and arms that predict the next pose.
-const STATE_VERSION: u32 = 4;
+/// the loads, stiffnesses and arms that predict the next pose; 5 since it ends with a checksum.
+const STATE_VERSION: u32 = 5;
+
+/// FNV-1a (64 bit) of `bytes`: the checksum a serialised state ends with. Every step is a
+/// bijection of the hash, so a change of any one byte is always detected; any other corruption
+/// passes with a probability of 2⁻⁶⁴.
+pub fn checksum(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| {
+        (h ^ b as u64).wrapping_mul(0x0000_0100_0000_01b3)
+    })
+}
+
+/// `x` within [lo, hi] (NaN is not), or the message naming `what`.
+fn in_range(what: &dyn std::fmt::Display, x: f64, lo: f64, hi: f64) -> Result<(), String> {
+    if x >= lo && x <= hi {
+        Ok(())
+    } else {
+        Err(format!(
+            "{what} = {x} lies outside its range [{lo}, {hi}]: not a state this FMU saved (corrupted?)"
+        ))
+    }
+}
 
 /// The index of each value reference in the variable table, per type. A Real's value lives at
 /// its index in [`Snapshot`]'s `reals`.
@@ -1692,6 +1712,9 @@ impl Instance {
         if !self.allowed("fmi2SetFMUstate", allowed::ANY) {
             return Status::Error;
         }
+        if let Err(e) = self.validate(s) {
+            return self.error("fmi2SetFMUstate", &e);
+        }
         let params_changed = REAL_PARAMS.iter().any(|d| {
             let k = self.index.slot(d.vr);
             self.v.reals[k].to_bits() != s.reals[k].to_bits()
@@ -1781,7 +1804,79 @@ impl Instance {
             f(&mut b, x);
         }
         b.extend_from_slice(&w.updates.to_le_bytes());
+        let sum = checksum(&b);
+        b.extend_from_slice(&sum.to_le_bytes());
         b
+    }
+
+    /// Every value of a saved state within its range: each Real and Integer variable within its
+    /// declared min/max (finite where none is declared), the times, the warm start and the patch
+    /// tracker finite, the wear depths within [0, 1 m] and the rates ≥ 0, the distances within
+    /// the range of `distance`. A state that fails is refused (fmi2DeSerializeFMUstate,
+    /// fmi2SetFMUstate): restored, it would give outputs outside their ranges with fmi2OK.
+    pub fn validate(&self, s: &Snapshot) -> Result<(), String> {
+        let finite = |what: &dyn std::fmt::Display, x: f64| in_range(what, x, -f64::MAX, f64::MAX);
+        finite(&"time", s.time)?;
+        finite(&"the start time", s.start_time)?;
+        if let Some(t) = s.stop_time {
+            finite(&"the stop time", t)?;
+        }
+        in_range(&"the last status", s.last_status as f64, 0.0, 65535.0)?;
+        if let Some(g) = &s.guess {
+            let all = [g.z, g.roll, g.omega, g.z_input, g.roll_input]
+                .into_iter()
+                .chain(g.creep_vertical)
+                .chain(g.root_gain)
+                .chain(g.loads)
+                .chain(g.stiffness)
+                .chain(g.arms);
+            for x in all {
+                finite(&"a value of the solver's warm start", x)?;
+            }
+        }
+        for x in s.tracker.slots.iter().flatten().flatten() {
+            finite(&"a patch tracker's yWheel", *x)?;
+        }
+        for (k, v) in self.vars.iter().enumerate() {
+            let (lo, hi) = (v.min.unwrap_or(-f64::MAX), v.max.unwrap_or(f64::MAX));
+            match v.ty {
+                VarType::Real => in_range(&v.name, s.reals[k], lo, hi)?,
+                VarType::Integer | VarType::Enumeration(_) => {
+                    in_range(&v.name, s.ints[(v.vr - INT_VR.0) as usize] as f64, lo, hi)?
+                }
+                VarType::String => {}
+            }
+        }
+        let w = &s.wear;
+        let depth_mm = 1e3 * WEAR_DEPTH_RANGE.1;
+        for (a, what) in w
+            .depth
+            .iter()
+            .map(|a| (a, "the accumulated wear depth (mm)"))
+            .chain(
+                w.depth_at_update
+                    .iter()
+                    .map(|a| (a, "the wear depth at the last update (mm)")),
+            )
+        {
+            for &x in a {
+                in_range(&what, x, 0.0, depth_mm)?;
+            }
+        }
+        for a in &w.rate {
+            for &x in a {
+                in_range(&"the wear rate (mm per revolution)", x, 0.0, depth_mm)?;
+            }
+        }
+        finite(&"the wear state's ω", w.omega)?;
+        in_range(&"the distance rolled", w.rolled, 0.0, DISTANCE_RANGE.1)?;
+        in_range(
+            &"the distance at the last update",
+            w.rolled_at_update,
+            0.0,
+            w.rolled,
+        )?;
+        Ok(())
     }
 
     /// fmi2DeSerializeFMUstate: a snapshot from bytes; the message says what is wrong.
@@ -1791,6 +1886,22 @@ impl Instance {
             return Err("not a serialised WheelRailWear FMU state (wrong magic bytes)".into());
         }
         let version = r.u32()?;
+        if version == STATE_VERSION {
+            let n = bytes.len();
+            if n < 8 + 4 + 8 {
+                return Err("the serialised state ends early (no checksum)".into());
+            }
+            let mut stored = [0u8; 8];
+            stored.copy_from_slice(&bytes[n - 8..]);
+            let (stored, computed) = (u64::from_le_bytes(stored), checksum(&bytes[..n - 8]));
+            if stored != computed {
+                return Err(format!(
+                    "the serialised state is corrupted: its checksum {stored:016x} does not match its {} bytes ({computed:016x})",
+                    n - 8
+                ));
+            }
+            r.b = &bytes[..n - 8];
+        }
         if version != STATE_VERSION {
             return Err(format!(
                 "serialised state version {version}, this FMU reads version {STATE_VERSION}"
@@ -1895,12 +2006,13 @@ impl Instance {
         w.rolled_at_update = r.f64()?;
         w.updates = r.u32()?;
         w.rebuild_bands();
-        if r.at != bytes.len() {
+        if r.at != r.b.len() {
             return Err(format!(
                 "{} bytes left over after the state",
-                bytes.len() - r.at
+                r.b.len() - r.at
             ));
         }
+        self.validate(&s)?;
         Ok(s)
     }
 

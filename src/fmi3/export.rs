@@ -24,67 +24,47 @@ use super::types::*;
 use crate::fmi::export::{panic_text, slice, slice_mut, text};
 use crate::fmi::fmu_state;
 use crate::fmi::instance::{Api, Fmi3Type, Instance, LogFn, Status, allowed};
+use crate::handle;
 
-const MAGIC: u64 = 0x5752_5746_4d55_3330; // "WRWFMU30"
+/// The registry tag of FMI 3.0 instances (crate::handle).
+const TAG: u64 = 0x5752_5746_4d55_3330; // "WRWFMU30"
 /// FMI states of this standard (`fmu_state`: one implementation for FMI 2.0 and 3.0).
 const STATE_KIND: fmu_state::Kind = fmu_state::Kind {
-    magic: 0x5752_5753_5441_5433, // "WRWSTAT3"
+    tag: 0x5752_5753_5441_5433, // "WRWSTAT3"
     label: "FMUState",
     size_fn: "fmi3SerializedFMUStateSize",
 };
 
-/// What `fmi3Instance` points to.
-struct Handle {
-    magic: u64,
-    inst: Instance,
-}
-
-/// The instance behind `c`, if it is one of ours.
+/// Run `f` on the instance behind `c` (looked up among the live instances, held by this call
+/// alone), catching panics.
 ///
 /// # Safety
-/// `c` is NULL or a pointer returned by [`fmi3InstantiateCoSimulation`] and not yet freed.
-unsafe fn handle<'a>(c: Instance3) -> Option<&'a mut Handle> {
-    let h = c as *mut Handle;
-    if h.is_null() {
-        return None;
-    }
-    // SAFETY: by the caller's contract c came from fmi3InstantiateCoSimulation.
-    let h = unsafe { &mut *h };
-    (h.magic == MAGIC).then_some(h)
-}
-
-/// Run `f` on the instance behind `c`, catching panics.
-///
-/// # Safety
-/// As [`handle`].
+/// None of its own (`c` may be any pointer); unsafe because the exports' closures read the raw
+/// argument pointers their callers vouch for.
 unsafe fn call(
     c: Instance3,
     func: &'static str,
     f: impl FnOnce(&mut Instance) -> Status,
 ) -> Status3 {
-    // SAFETY: forwarded contract.
-    let Some(h) = (unsafe { handle(c) }) else {
-        eprintln!(
-            "WheelRailWear: {func} called with {} fmi3Instance: ignored (fmi3Error)",
-            if c.is_null() {
-                "a NULL"
-            } else {
-                "an invalid or freed"
-            }
-        );
-        return FMI3_ERROR;
-    };
-    if h.inst.logs_calls() {
-        h.inst.log_call(func);
-    }
-    match catch_unwind(AssertUnwindSafe(|| f(&mut h.inst))) {
-        Ok(s) => s as Status3,
-        Err(p) => {
-            let what = panic_text(p.as_ref());
-            let _ = catch_unwind(AssertUnwindSafe(|| h.inst.on_panic(func, &what)));
+    handle::call(
+        c,
+        TAG,
+        |why| {
+            eprintln!(
+                "WheelRailWear: {func} called with {} fmi3Instance: refused (fmi3Error)",
+                why.words()
+            );
             FMI3_ERROR
-        }
-    }
+        },
+        FMI3_ERROR,
+        |inst: &mut Instance| {
+            if inst.logs_calls() {
+                inst.log_call(func);
+            }
+            f(inst) as Status3
+        },
+        |inst, what| inst.on_panic(func, what),
+    )
 }
 
 fn null_arg(inst: &Instance, func: &str, what: &str) -> Status {
@@ -257,7 +237,7 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
             .filter(|p| !p.is_empty())
             .map(PathBuf::from);
         match Instance::with_api(Api::Fmi3, &shown, &token, resources, log, logging_on) {
-            Ok(inst) => Box::into_raw(Box::new(Handle { magic: MAGIC, inst })) as Instance3,
+            Ok(inst) => handle::new(TAG, inst) as Instance3,
             Err((log, msg)) => refuse(&log, &msg),
         }
     }));
@@ -277,18 +257,16 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
 /// afterwards.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3FreeInstance(c: Instance3) {
-    // SAFETY: the caller's contract.
-    if unsafe { handle(c) }.is_none() {
-        if !c.is_null() {
-            eprintln!("WheelRailWear: fmi3FreeInstance: not an instance (or freed twice): ignored");
-        }
+    if c.is_null() {
         return;
     }
     let _ = catch_unwind(AssertUnwindSafe(|| {
-        // SAFETY: c came from Box::into_raw in fmi3InstantiateCoSimulation and is freed once.
-        let mut b = unsafe { Box::from_raw(c as *mut Handle) };
-        b.magic = 0;
-        drop(b);
+        if let Err(why) = handle::destroy::<Instance>(c, TAG) {
+            eprintln!(
+                "WheelRailWear: fmi3FreeInstance called with {} fmi3Instance: not freed",
+                why.words()
+            );
+        }
     }));
 }
 
@@ -1217,6 +1195,7 @@ pub const FMI3_FUNCTIONS: &[&str] = &[
 /// # Safety
 /// `c` as in [`fmi3FreeInstance`].
 pub unsafe fn instance_state(c: Instance3) -> Option<crate::fmi::instance::State> {
-    // SAFETY: the caller's contract.
-    unsafe { handle(c) }.map(|h| h.inst.state())
+    handle::acquire::<Instance>(c, TAG)
+        .ok()
+        .map(|inst| inst.state())
 }
