@@ -24,7 +24,8 @@ for a in "$@"; do
 done
 
 # the native build: the packer, and the library the Rust tests and the C API examples use
-cargo build --release --lib --bin fmu_build
+cargo build --release --lib
+cargo build --release -p fmu_build
 if [ "$portable" = 0 ]; then
   target/release/fmu_build --lib target/release/libwheel_rail_wear.so ${args[@]+"${args[@]}"}
   exit 0

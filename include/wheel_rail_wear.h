@@ -19,6 +19,13 @@
 #define WRW_MAX_PATCHES 4
 
 /**
+ * The version of this C API's binary interface (the structs' layouts and the functions'
+ * signatures in this header): raised whenever a change would break a caller compiled against an
+ * older header. Compare it with [`wrw_abi_version`] at run time.
+ */
+#define WRW_ABI_VERSION 1
+
+/**
  * Status bit: an input was clamped (a negative wheel load taken as 0).
  */
 #define WRW_STATUS_CLAMPED 1
@@ -572,6 +579,11 @@ typedef struct WrwResult {
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus
+
+/**
+ * The ABI version of the loaded library ([`WRW_ABI_VERSION`] of the header it was built with).
+ */
+uint32_t wrw_abi_version(void);
 
 /**
  * The message of the last failed call on this thread ("" if none); valid until the next failing

@@ -12,7 +12,8 @@ cd "$ROOT"
 command -v cargo >/dev/null || { echo "error: cargo not found: install Rust from https://rustup.rs" >&2; exit 1; }
 start=$(date +%s)
 echo "== building the library, wrw and the packer (release), packing the FMUs (target/fmu/)" >&2
-cargo build --release --lib --bin wrw --bin fmu_build
+cargo build --release --lib --bin wrw
+cargo build --release -p fmu_build
 bash fmu_build/build.sh
 bash scripts/venv.sh
 echo "== the paper's study through the FMU" >&2

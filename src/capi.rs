@@ -40,6 +40,17 @@ use crate::fmi::config::{
 pub use crate::fmi::si::{WrwPatch, WrwRail, WrwResult, WrwState, WrwWheel};
 use crate::handle::{self, Guard, panic_text};
 
+/// The version of this C API's binary interface (the structs' layouts and the functions'
+/// signatures in this header): raised whenever a change would break a caller compiled against an
+/// older header. Compare it with [`wrw_abi_version`] at run time.
+pub const WRW_ABI_VERSION: u32 = 1;
+
+/// The ABI version of the loaded library ([`WRW_ABI_VERSION`] of the header it was built with).
+#[unsafe(no_mangle)]
+pub extern "C" fn wrw_abi_version() -> u32 {
+    WRW_ABI_VERSION
+}
+
 /// Status bit: an input was clamped (a negative wheel load taken as 0).
 pub const WRW_STATUS_CLAMPED: u32 = 1;
 /// Status bit: a wheel has two or more patches.

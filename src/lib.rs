@@ -15,4 +15,5 @@ pub mod model;
 pub mod normal;
 pub mod profile;
 pub mod tangential;
+pub mod vec3;
 pub mod wear;

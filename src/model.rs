@@ -82,6 +82,7 @@ use crate::tangential::fastsim::{
 use crate::tangential::rigid_slip;
 pub use crate::tangential::rigid_slip::RigidSlip;
 use crate::tangential::{Creepages, PatchElastic, TangentialModel, TangentialResult};
+use crate::vec3::{cross, dot};
 use crate::wear::{ProfileWearGrid, WearSettings, strip_depth_per_revolution};
 
 /// Status bit: an input was clamped to its valid range (set by the FMU layer).
@@ -2018,18 +2019,4 @@ fn patch_moment(p: &PatchResult, c: [f64; 3]) -> [f64; 3] {
         mn[1] + mt[1] + p.m_spin * n[1],
         mn[2] + mt[2] + p.m_spin * n[2],
     ]
-}
-
-#[inline]
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-
-#[inline]
-fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }

@@ -270,3 +270,10 @@ fn wear_arrays_equal_the_core_s() {
         assert!(last_error().contains("wearGridFrom"), "{}", last_error());
     }
 }
+
+#[test]
+fn the_loaded_library_reports_the_abi_version_of_its_header() {
+    assert_eq!(wrw_abi_version(), WRW_ABI_VERSION);
+    let header = std::fs::read_to_string("include/wheel_rail_wear.h").unwrap();
+    assert!(header.contains(&format!("#define WRW_ABI_VERSION {WRW_ABI_VERSION}")));
+}

@@ -25,6 +25,7 @@
 
 use super::Creepages;
 use crate::geometry::{PatchGeometry, Pose, RailDisplacement, Side};
+use crate::vec3::{cross, dot};
 
 /// Below this speed (mm/s) the creepages are regularised (0.1 m/s).
 pub const V_REG_MM_S: f64 = 100.0;
@@ -84,20 +85,6 @@ pub fn regularised_speed(v: f64) -> f64 {
     } else {
         0.5 * V_REG_MM_S * (1.0 + (a / V_REG_MM_S).powi(2))
     }
-}
-
-#[inline]
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-
-#[inline]
-fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
 /// Creepages of one patch of the wheel on `side`, from the track-frame kinematics, the pose (for
