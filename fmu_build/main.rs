@@ -23,7 +23,9 @@ use std::process::ExitCode;
 use wheel_rail_wear::fmi::description::{
     MODEL_IDENTIFIER, docs_with_variables, documentation_html, model_description,
 };
-use wheel_rail_wear::fmi3::description::model_description as model_description_fmi3;
+use wheel_rail_wear::fmi3::description::{
+    instantiation_token, model_description as model_description_fmi3,
+};
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, ZipWriter};
 
@@ -126,7 +128,7 @@ fn pack(fmi: Fmi, so: &[u8], dll: Option<&[u8]>, out: &Path) -> Result<(), Strin
         &mut z,
         "documentation/index.html",
         opts,
-        documentation_html(MODELS_HTML, fmi.title()).as_bytes(),
+        documentation_html(MODELS_HTML, fmi.title(), &instantiation_token()).as_bytes(),
     )?;
     z.finish().map_err(err)?;
     fs::rename(&tmp, out).map_err(|e| format!("cannot move the FMU to {}: {e}", out.display()))?;

@@ -13,6 +13,7 @@ pub mod geometry;
 pub mod handle;
 pub mod model;
 pub mod normal;
+pub mod patch_grid;
 pub mod profile;
 pub mod tangential;
 pub mod vec3;

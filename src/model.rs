@@ -12,7 +12,7 @@
 //! # Contact models ([`ContactModel`])
 //! * `Hertz` — one ellipse per contact point (local minimum of the gap) from its curvatures.
 //! * `KP` — Kik–Piotrowski ([`crate::normal::kp`]): each contact point's lateral scan of the
-//!   undeformed distance ([`crate::normal::scan`]), the virtual-penetration run around it as a
+//!   undeformed distance ([`crate::geometry::scan`]), the virtual-penetration run around it as a
 //!   non-elliptic patch (ε = [`Settings::kp_epsilon`]), p₀ from compatibility. Contact points whose
 //!   runs overlap (in wheel profile coordinate) form one patch, that of the deepest: one patch per
 //!   run. The creep coefficients come from KP's own ellipse (half-length at the initial contact
@@ -64,13 +64,13 @@
 //!
 //! Units: mm, N, MPa, rad, s inside; the FMU and the C API convert at their boundary.
 
+use crate::geometry::scan::LateralScan;
 use crate::geometry::{
     Assembly, MAX_PATCHES, PatchGeometry, Pose, RailDisplacement, Side, WheelGeometry,
 };
 use crate::normal::kp::{self, EPS_KP, KpPatch};
 pub use crate::normal::rnhm::RnhmOptions;
 use crate::normal::rnhm::{self, EPS_PRELIM};
-use crate::normal::scan::LateralScan;
 use crate::normal::{Elastic, HertzShape};
 use crate::profile::Profile;
 use crate::tangential::creepage::{
@@ -99,7 +99,7 @@ pub const STATUS_CONFORMAL: u32 = 8;
 pub const STATUS_PROFILE_END: u32 = 16;
 
 /// Status bit: a non-Hertzian patch reached the sample limit of its lateral scan
-/// ([`crate::normal::scan::SCAN_SIDE`]): it is cut there.
+/// ([`crate::geometry::scan::SCAN_SIDE`]): it is cut there.
 pub const STATUS_PATCH_TRUNCATED: u32 = 32;
 /// Status bit: wear fell outside the wear grid (contact beyond it, e.g. on the flange back or a
 /// narrowed grid) and was not accumulated.

@@ -643,7 +643,7 @@ fn manchester_flange_diagnostic() {
 /// with the depth of the pose, 10× at 7 mm). Asserted to 5e-3: Hertz agrees to 1e-13, KP/RNHM to
 /// 1e-4 here; at other heights (±0.1 mm) up to 1.4e-3 at the gauge corner, where the load solve's
 /// first probe (at d = 0, in a pose that already interpenetrates) can still coarsen a scan within
-/// its reach (`normal::scan::SCAN_REACH`).
+/// its reach (`geometry::scan::SCAN_REACH`).
 #[test]
 fn per_wheel_solution_does_not_depend_on_the_pose_height() {
     let asm = mbench_assembly();

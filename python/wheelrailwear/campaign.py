@@ -127,8 +127,10 @@ class Config:
         name = Path(self.wheel).stem if os.path.sep in self.wheel else self.wheel
         c = Config(**{**asdict(self), "cases": list(self.cases)})
         c.cases = [x if isinstance(x, Case) else Case(**x) for x in self.cases]
-        c.out = self.out or str(ROOT / "docs" / "evolution" / name)
-        c.work = self.work or str(ROOT / "results" / "evolution" / name)
+        # absolute: the profiles made here are handed to the FMU, which resolves a relative path
+        # against its resources folder only (docs/fmu.md, "Profile files")
+        c.out = str(Path(self.out).resolve()) if self.out else str(ROOT / "docs" / "evolution" / name)
+        c.work = str(Path(self.work).resolve()) if self.work else str(ROOT / "results" / "evolution" / name)
         c.fmu = str(Path(self.fmu).resolve())
         if (self.step_km is None) == (self.step_depth_mm is None):
             raise ValueError("give exactly one of step_km and step_depth_mm")
@@ -260,9 +262,12 @@ def run(cfg: Config, scheduler: str | None = None, workers: int = 2, resume: boo
     state_file = _state_path(work)
     if resume and state_file.is_file():
         state = json.loads(state_file.read_text())
-        if state["config"] != _config_key(cfg):
+        if not _same_campaign(state["config"], _config_key(cfg)):
             raise RuntimeError(f"{state_file} belongs to another campaign configuration; "
                                "remove it or run with --no-resume")
+        state["config"] = _config_key(cfg)
+        # a checkpoint of an earlier version may hold relative profile paths
+        state["profiles"] = [str(Path(p).resolve()) if os.path.sep in p else p for p in state["profiles"]]
         log(f"resuming {cfg.wheel} at step {state['step']} ({state['distance_km']:.0f} km)")
     else:
         n = None
@@ -337,6 +342,13 @@ def run(cfg: Config, scheduler: str | None = None, workers: int = 2, resume: boo
     return state
 
 
+def _same_campaign(a: dict, b: dict) -> bool:
+    """Whether two configurations are one campaign: equal but for the total distance (a campaign
+    resumed with a larger --total-km is extended)."""
+    strip = lambda d: {k: v for k, v in d.items() if k != "total_km"}  # noqa: E731
+    return strip(a) == strip(b)
+
+
 def _config_key(cfg: Config) -> dict:
     d = asdict(cfg)
     d["cases"] = [asdict(c) for c in cfg.cases]
@@ -387,7 +399,7 @@ def parse_args(argv=None):
     ap.add_argument("--step-km", type=float, default=None, help="fixed update step (km)")
     ap.add_argument("--step-depth-mm", type=float, default=None,
                     help="update when the largest depth increment reaches this (mm)")
-    ap.add_argument("--distance", type=float, default=1500.0, help="m per case run")
+    ap.add_argument("--distance", type=float, default=600.0, help="m per case run (the settling distance included)")
     ap.add_argument("--seeds", type=int, default=1, help="irregularity seeds per case")
     ap.add_argument("--settle", type=float, default=100.0)
     ap.add_argument("--smoothing", type=float, default=2.0, help="σ of the profile update (mm)")

@@ -491,15 +491,17 @@ pub fn docs_with_variables(md: &str) -> Result<String, String> {
 
 /// The FMU's `documentation/index.html`: every variable with unit, default and meaning, the
 /// models and their references. `models_html` is the hand-written part (the models, frames,
-/// state machine), inserted before the variable list.
-pub fn documentation_html(models_html: &str, fmi: &str) -> String {
+/// state machine), inserted before the variable list; `token` the FMI 3.0 instantiation token
+/// (`crate::fmi3::description::instantiation_token`: passed in, so that the FMI 2.0 description
+/// does not import the FMI 3.0 one, which builds on it).
+pub fn documentation_html(models_html: &str, fmi: &str, token: &str) -> String {
     let mut h = String::new();
     let _ = write!(
         h,
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>WheelRailWear FMU</title>\n<style>body{{font-family:sans-serif;max-width:80em;margin:auto;padding:1em}}table{{border-collapse:collapse}}td,th{{border:1px solid #aaa;padding:2px 6px;vertical-align:top}}code{{white-space:nowrap}}</style>\n</head>\n<body>\n<h1>WheelRailWear {} — {fmi} co-simulation</h1>\n<p>modelIdentifier <code>{MODEL_IDENTIFIER}</code>, FMI 2.0 GUID <code>{}</code>, FMI 3.0 instantiation token <code>{}</code>.</p>\n",
         env!("CARGO_PKG_VERSION"),
         guid(),
-        crate::fmi3::description::instantiation_token()
+        token
     );
     h.push_str(models_html);
     h.push_str("<h2 id=\"variables\">Variables</h2>\n<p><code>S</code> stands for <code>left</code> and <code>right</code>, <code>k</code> for the patch number 1 or 2. Units are SI.</p>\n<table>\n<tr><th>name</th><th>causality</th><th>type</th><th>unit</th><th>default</th><th>range</th><th>meaning</th></tr>\n");

@@ -54,6 +54,7 @@
 //! s = const).
 
 pub mod conicity;
+pub mod scan;
 mod search;
 
 use crate::profile::Profile;

@@ -255,7 +255,7 @@ impl WheelGeometry {
     /// by `approach` (mm; the extra vertical approach of the load solve, negative lifts the wheel)
     /// from the pose of this geometry; the contact plane (origin, normal) stays that of candidate
     /// `k`. With `approach` = [`PatchGeometry::touch_approach`] the strips describe the
-    /// candidate's touching configuration, where its gap closes (see [`crate::normal::scan`]).
+    /// candidate's touching configuration, where its gap closes (see [`crate::geometry::scan`]).
     pub fn strip_gap_one_at(
         &self,
         asm: &Assembly,

@@ -25,7 +25,7 @@
 //! of the piecewise constant pressure. This is the influence coefficient CONTACT uses for its
 //! piecewise constant elements (Vollebregt, `m_inflcf.f90`), restricted to one point.
 
-use crate::tangential::fastsim::PatchGrid;
+use crate::patch_grid::PatchGrid;
 
 /// Elements whose centre lies closer than this many element sizes use the exact rectangle
 /// integral.

@@ -50,8 +50,8 @@
 //! side.
 
 use super::influence::pressure_integral;
-use super::scan::LateralScan;
-use crate::tangential::fastsim::PatchGrid;
+use crate::geometry::scan::LateralScan;
+use crate::patch_grid::PatchGrid;
 use std::f64::consts::PI;
 
 /// Kik and Piotrowski's constant virtual-penetration reduction factor.

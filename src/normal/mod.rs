@@ -10,7 +10,7 @@
 //! - [`rnhm`]: the RNHM improvements (patch contact angle, geometry-dependent reduction factor,
 //!   equivalent ellipse); the curved rigid slip is in [`crate::tangential::rigid_slip`].
 //!
-//! The non-Hertzian models fill the strip grid of [`crate::tangential::fastsim::PatchGrid`]
+//! The non-Hertzian models fill the strip grid of [`crate::patch_grid::PatchGrid`]
 //! directly (pressure per element), which FASTSIM then uses as its traction bound.
 //!
 //! Units (internal): mm, N, MPa (N/mm²), rad.
@@ -19,6 +19,5 @@ pub mod hertz;
 pub mod influence;
 pub mod kp;
 pub mod rnhm;
-pub mod scan;
 
 pub use hertz::{Elastic, HertzEllipse, HertzShape, hertz_from_approach, hertz_from_force};

@@ -40,8 +40,8 @@
 
 use super::hertz::HertzShape;
 use super::kp::run_edges;
-use super::scan::LateralScan;
-use crate::tangential::fastsim::PatchGrid;
+use crate::geometry::scan::LateralScan;
+use crate::patch_grid::PatchGrid;
 use std::f64::consts::PI;
 
 /// Reduction factor of the preliminary region that measures the equivalent lateral curvature.
@@ -236,7 +236,7 @@ mod tests {
             1e4,
             80,
             4,
-            crate::tangential::fastsim::TractionBound::Elliptic,
+            crate::patch_grid::TractionBound::Elliptic,
         );
         let (a, b) = equivalent_ellipse(&g);
         assert!(

@@ -20,7 +20,7 @@
 //!   Δz(y) = (z_w(x_d(y), y) + z_r(x_d(y), y))/2 − (z_w(x_c, y_c) + z_r(x_c, y_c))/2   (Eq. 6)
 //! ```
 //!
-//! (along the patch normal n, from the rail into the wheel: [`crate::normal::scan`]) moves the
+//! (along the patch normal n, from the rail into the wheel: [`crate::geometry::scan`]) moves the
 //! material point toward the axle by Δz cos δ, so its circumferential speed changes by ω Δz cos δ
 //! and the longitudinal rigid slip gains
 //!
@@ -61,7 +61,7 @@
 //! The per-strip term ω_y Δz / V is FASTSIM's `wx_extra` ([`super::fastsim::Strip::wx_extra`]).
 
 use super::fastsim::PatchGrid;
-use crate::normal::scan::LateralScan;
+use crate::geometry::scan::LateralScan;
 
 /// How the rigid slip in the patch is computed.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]

@@ -62,3 +62,16 @@ def test_a_small_campaign_is_bit_identical_on_dask_and_serially_and_resumes(tmp_
     assert depth[0] == 0.0 and 0.0 < depth[1] < depth[2], depth
     profiles = sorted((tmp_path / "dask" / "out" / "profiles").glob("*.csv"))
     assert len(profiles) == 6   # unworn, two steps; left and right
+
+
+def test_a_campaign_is_extended_by_a_larger_total_but_not_changed_otherwise():
+    a = cp._config_key(cp.Config(total_km=50_000.0, cases=cp.line_cases(300.0)))
+    longer = cp._config_key(cp.Config(total_km=250_000.0, cases=cp.line_cases(300.0)))
+    other = cp._config_key(cp.Config(total_km=50_000.0, step_km=10_000.0, cases=cp.line_cases(300.0)))
+    assert cp._same_campaign(a, longer)
+    assert not cp._same_campaign(a, other)
+
+
+def test_relative_output_folders_become_absolute_for_the_fmu():
+    c = cp.Config(out="rel/out", work="rel/work").resolved()
+    assert c.out.startswith("/") and c.work.startswith("/")

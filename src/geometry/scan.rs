@@ -1,7 +1,7 @@
 //! The lateral scan of one contact point: the undeformed distance on lateral strips of its contact
 //! plane, sampled outward from the initial contact point until it exceeds a threshold, and its
-//! smooth interpolation. The input of the non-Hertzian normal models ([`super::kp`],
-//! [`super::rnhm`]) and of the curved rigid slip ([`crate::tangential::rigid_slip`]).
+//! smooth interpolation. The input of the non-Hertzian normal models ([`crate::normal::kp`],
+//! [`crate::normal::rnhm`]) and of the curved rigid slip ([`crate::tangential::rigid_slip`]).
 //!
 //! # What is sampled
 //!
@@ -56,7 +56,7 @@
 //! h̃_δ(s) = ε δ — move smoothly with δ and with the pose. A scan allocates nothing after
 //! construction.
 
-use crate::geometry::{Assembly, StripGap, StripWarm, WheelGeometry};
+use super::{Assembly, StripGap, StripWarm, WheelGeometry};
 
 /// Most samples on each side of the initial contact point.
 pub const SCAN_SIDE: usize = 96;
