@@ -34,8 +34,10 @@ const MODELS_HTML: &str = include_str!("documentation.html");
 /// What `resources/` holds.
 const RESOURCES_README: &str = include_str!("resources_README.txt");
 
+/// The repository's root (this crate lives in its `fmu_build/`).
 fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+    let here = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    here.parent().map(Path::to_path_buf).unwrap_or(here)
 }
 
 /// Which FMU: its model description, platform folders and documentation title.
