@@ -32,6 +32,9 @@ V = 300.0 / 3.6          # m/s
 LOAD = 73_500.0          # N per wheel
 R0 = 0.43                # m
 MU = 0.3
+#: The wear-evolution campaign's LMA at 83 000 km (python -m wheelrailwear.evolution_report), the
+#: study's worn wheel unless --worn-profile or --worn-simulated says otherwise.
+CAMPAIGN_WORN = os.path.join(ROOT, "docs", "evolution", "LMA", "LMA_83000km.txt")
 SIGMA_WANDER = 0.002     # m, Gaussian lateral wander of the worn-wheel and measurement runs
 MEASURED = (0.03, 0.06)  # mm per 10 000 km, Hou, Liu, Hu 2022
 
@@ -296,7 +299,9 @@ def main():
     ap.add_argument("--wrw", default=os.path.join(ROOT, "target", "release", "wrw"))
     ap.add_argument("--out", default=os.path.join(ROOT, "results", "paper"))
     ap.add_argument("--docs", default=os.path.join(ROOT, "docs"))
-    ap.add_argument("--worn-profile", help="a measured worn LMA profile file (y, z in mm, our wheel profile frame) instead of the simulated one")
+    ap.add_argument("--worn-profile", help="a measured worn LMA profile file (y, z in mm, our wheel profile frame) instead of the campaign's")
+    ap.add_argument("--worn-simulated", action="store_true",
+                    help="the worn LMA from the quasi-static wander simulation (the study's earlier worn wheel) instead of the campaign's")
     ap.add_argument("--quick", action="store_true", help="coarser sweeps (for the tests)")
     a = ap.parse_args()
     # The FMU resolves a relative profile path against its own resources folder only (docs/fmu.md,
@@ -311,8 +316,22 @@ def main():
     fmu = Fmu(a.fmu)
     try:
         # --- the worn LMA
+        worn_note = None
         if a.worn_profile:
             worn_path, worn_label, worn_depth = a.worn_profile, "worn LMA (measured file)", None
+        elif os.path.isfile(CAMPAIGN_WORN) and not a.worn_simulated:
+            from wheelrailwear import profile_metrics as pm
+
+            worn_path = CAMPAIGN_WORN
+            worn_depth = pm.max_depth_mm("LMA", worn_path)
+            worn_label = "worn LMA (the wear-evolution campaign's, 83 000 km)"
+            worn_note = ("The paper's measured worn LMA (83 000 km) is not public; this one is the model's own: the left wheel "
+                         "of the wear-evolution campaign (docs/wear-evolution.md: the car co-simulated over straight track and "
+                         "R 7000-12 000 m curves with irregularities, both wheels' profiles updated every 25 000 km, "
+                         "interpolated to 83 000 km: docs/evolution/LMA/LMA_83000km.txt); largest depth {:.3f} mm. The worn-wheel "
+                         "findings are therefore partly circular: the worn shape is what this model wears into the wheel. A measured "
+                         "profile can be given with `--worn-profile FILE`; `--worn-simulated` gives the earlier quasi-static "
+                         "wander wheel.").format(worn_depth)
         else:
             print("== simulating the worn LMA: 83 000 km with lateral wander (profile updates every 10 000 km)", flush=True)
             ys, w = gaussian_wander(0.5 if a.quick else 0.25)
@@ -327,6 +346,7 @@ def main():
             worn_path = os.path.join(a.out, "LMA_worn_83000km_simulated.txt")
             worn_depth = write_worn_profile(worn_path, None, depth, grid, unworn_lma(a.wrw))
             worn_label = "worn LMA (simulated, 83 000 km)"
+            worn_note = " The paper's measured worn LMA (83 000 km) is not public; this one is the model's own: Gaussian lateral wander σ = 2 mm, profile updated every 10 000 km (FMU `profileUpdate = distance`, smoothing 2 mm), 83 000 km; largest depth {:.3f} mm. The worn-wheel findings are therefore partly circular: the worn shape is what this model wears into the wheel. A measured profile can be given with `--worn-profile FILE`.".format(worn_depth)
         # --- the sweeps
         shifts = list(np.round(np.arange(-6.0, 6.0 + 1e-9, 1.0 if a.quick else 0.25), 4))
         results = {}
@@ -345,11 +365,11 @@ def main():
     finally:
         fmu.close()
     page = os.path.join(a.docs, "paper-study.md")
-    write_page(page, results, meas, worn_label, worn_depth, a, time.time() - t0)
-    print_summary(a, img, page, results, meas, worn_path, worn_depth, time.time() - t0)
+    write_page(page, results, meas, worn_label, worn_depth, worn_note, a, time.time() - t0)
+    print_summary(a, img, page, results, meas, worn_path, worn_label, worn_depth, time.time() - t0)
 
 
-def print_summary(a, img, page, results, meas, worn_path, worn_depth, seconds):
+def print_summary(a, img, page, results, meas, worn_path, worn_label, worn_depth, seconds):
     """The closing summary on the console: what was written where, and the study's headline numbers."""
     fs, fw = results["standard"][3], results["worn"][3]
     ag = lambda f: f["abs_diff"] / f["total"] if f["total"] > 0 else float("nan")
@@ -359,7 +379,7 @@ def print_summary(a, img, page, results, meas, worn_path, worn_depth, seconds):
     L.append(f"   figures  {img}/fig1_rigid_slip_standard.png … fig4_wear_worn.png")
     L.append(f"   report   {page}")
     if worn_depth is not None:
-        L.append(f"   worn LMA (simulated, 83 000 km): largest depth {worn_depth:.4f} mm")
+        L.append(f"   {worn_label}: largest depth {worn_depth:.4f} mm")
     for key in ("standard", "worn"):
         rows = results[key][2]
         tp = sum(r["wear_plane"].sum() for r in rows)
@@ -375,7 +395,7 @@ def print_summary(a, img, page, results, meas, worn_path, worn_depth, seconds):
     print("\n".join(L), flush=True)
 
 
-def write_page(path, results, meas, worn_label, worn_depth, a, seconds):
+def write_page(path, results, meas, worn_label, worn_depth, worn_note, a, seconds):
     rel = lambda p: os.path.relpath(p, os.path.dirname(path))
     img = os.path.join(a.docs, "img", "paper")
     L = []
@@ -403,7 +423,7 @@ def write_page(path, results, meas, worn_label, worn_depth, a, seconds):
     L.append("dominates the tread wear (about 6× in `tests/wear.rs`). Shown: the left wheel (its flange approaches for")
     L.append("positive shifts); the right wheel mirrors it.")
     L.append("")
-    L.append(f"The worn wheel: **{worn_label}**." + ("" if worn_depth is None else " The paper's measured worn LMA (83 000 km) is not public; this one is the model's own: Gaussian lateral wander σ = 2 mm, profile updated every 10 000 km (FMU `profileUpdate = distance`, smoothing 2 mm), 83 000 km; largest depth {:.3f} mm. The worn-wheel findings are therefore partly circular: the worn shape is what this model wears into the wheel. A measured profile can be given with `--worn-profile FILE`.".format(worn_depth)))
+    L.append(f"The worn wheel: **{worn_label}**." + ("" if worn_note is None else " " + worn_note.strip()))
     L.append("")
     for n, (key, fig) in enumerate([("standard", "fig1_rigid_slip_standard.png"), ("worn", "fig2_rigid_slip_worn.png")], 1):
         L.append(f"## Fig. {n}: longitudinal rigid slip on the contact trace, {results[key][0]}")
@@ -482,7 +502,7 @@ def write_page(path, results, meas, worn_label, worn_depth, a, seconds):
     L.append("|---|---|---|---|")
     L.append("| tread wear per 10 000 km, rolled reading (measured 0.03–0.06 mm) | 0.0279 mm at y_p −3.1 mm (ratio 0.47–0.93) | {:.4f} mm at y_p {:.1f} mm (ratio {:.2f}–{:.2f}) | {} |".format(meas["rolled"][0], meas["rolled"][1], r_lo, r_hi, "yes: now above the measured range — the small-creepage slip FASTSIM missed wears the tread, and the quasi-static wander without yaw overstates the creepage" if r_lo > 1.0 else "no"))
     if worn_depth is not None:
-        L.append("| the simulated worn LMA after 83 000 km, largest depth | 0.056 mm | {:.3f} mm | (an input of the worn-wheel findings, not a finding) |".format(worn_depth))
+        L.append("| the worn LMA after 83 000 km ({}), largest depth | 0.056 mm (quasi-static wander) | {:.3f} mm | (an input of the worn-wheel findings, not a finding) |".format(worn_label, worn_depth))
     L.append("| curved deeper toward the flange, shallower away (\|y\| ≥ 4 mm) | 36 of 36 | {} of {} | {} |".format(ok2, len(pos), "no" if ok2 == len(pos) else "yes"))
     L.append("| near the centre, the paper's within-band pattern | as the paper in 0 of 12 shifts (no slip at most) | as the paper in {} of {} shifts | yes: the centred patches now slip (FASTSIM found no slip at most of them); the per-shift detail is in the table above |".format(sum(1 for *_, v in fb if v), len(fb)))
     L.append("| the worn wheel's plane–curved difference larger (Σ\|w_C − w_P\|/Σ w_P) | 0.141 vs 0.718: reproduced | {:.3f} vs {:.3f}: {} | {} |".format(ag(fs), ag(fw), "reproduced" if ag(fw) > ag(fs) else "not reproduced", "no" if ag(fw) > ag(fs) else "yes"))

@@ -227,7 +227,7 @@ def mode_table(model: VehicleModel, speed: float, lin: tuple, count=8) -> list:
 def main(argv=None) -> dict:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--fmu", default=str(cosim.DEFAULT_FMU))
-    ap.add_argument("--worn-profile", default=str(cosim.ROOT / "results" / "paper" / "LMA_worn_83000km_simulated.txt"))
+    ap.add_argument("--worn-profile", default=str(cosim.ROOT / "docs" / "evolution" / "LMA" / "LMA_83000km.txt"))
     ap.add_argument("--out", default=str(cosim.ROOT / "results" / "vehicle" / "stability"))
     ap.add_argument("--img", default=None, help="where stability.png goes as well (docs/img/vehicle)")
     args = ap.parse_args(argv)

@@ -6,8 +6,9 @@ standard and the worn LMA after 10 000 km, plane (W_P) against curved (W_C) rigi
     .venv/bin/python examples/vehicle/wear_study.py --distance 400 --out /tmp/w   # a short one
 
 How the four results are made (docs/vehicle-run.md §7 gives the reasons):
-- one co-simulation per wheel type (standard LMA; worn LMA — the simulated 83 000 km profile of
-  results/paper/ unless --worn-profile names a measured file), the two in parallel processes;
+- one co-simulation per wheel type (standard LMA; worn LMA — the wear-evolution campaign's
+  83 000 km profile, docs/evolution/LMA/LMA_83000km.txt, unless --worn-profile names a measured
+  file), the two in parallel processes;
 - in each, four FMUs with the DRIVE rigid slip (curved by default) carry the car, and four SHADOW
   FMUs with the other rigid slip get exactly the same inputs (pose, velocities, loads, ω, rails)
   every `--shadow-every` steps but do not act on it: the paper's architecture — the vehicle
@@ -37,7 +38,9 @@ from . import irregularity as irr
 from .vehicle import N_WS, VehicleModel, VehicleParams
 
 ROOT = cosim.ROOT
-SIMULATED_WORN = ROOT / "results" / "paper" / "LMA_worn_83000km_simulated.txt"
+#: The worn LMA: the wear-evolution campaign's at 83 000 km (docs/wear-evolution.md; committed), as
+#: the paper study uses it.
+CAMPAIGN_WORN = ROOT / "docs" / "evolution" / "LMA" / "LMA_83000km.txt"
 TARGET_KM = 10_000.0
 MEASURED_MM = (0.03, 0.06)   # Hou, Liu, Hu, Railway Sciences 2022: tread wear per 10 000 km
 TREAD_FROM_MM = -20.0        # y_p above which the profile counts as tread (docs/wear.md)
@@ -97,8 +100,8 @@ def case_profiles(args) -> dict:
     if worn:
         worn_label = "worn LMA (measured file)"
     else:
-        worn = str(SIMULATED_WORN)
-        worn_label = "worn LMA (simulated, 83 000 km)"
+        worn = str(CAMPAIGN_WORN)
+        worn_label = "worn LMA (the campaign's, 83 000 km)"
     allc = {"standard": ("standard LMA", "LMA"), "worn": (worn_label, worn)}
     keys = [k.strip() for k in args.cases.split(",") if k.strip()]
     for k in keys:
@@ -106,7 +109,7 @@ def case_profiles(args) -> dict:
             raise SystemExit(f"unknown case {k!r} (standard, worn)")
     if "worn" in keys and not Path(allc["worn"][1]).is_file():
         raise SystemExit(f"no worn profile at {allc['worn'][1]}: run `.venv/bin/python "
-                         "examples/paper_study.py` first (it simulates it) or give --worn-profile")
+                         "-m wheelrailwear.evolution_report` after a campaign, or give --worn-profile")
     return {k: allc[k] for k in keys}
 
 
