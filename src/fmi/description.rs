@@ -47,6 +47,15 @@ pub const MODEL_IDENTIFIER: &str = "WheelRailWear";
 
 /// The log categories: (name, description). Errors and warnings are always reported; the others
 /// only with debug logging on.
+/// Index of `logStatusError` in [`LOG_CATEGORIES`].
+pub const LOG_ERROR: usize = 0;
+/// Index of `logStatusWarning`.
+pub const LOG_WARNING: usize = 1;
+/// Index of `logEvents`.
+pub const LOG_EVENTS: usize = 2;
+/// Index of `logCalls`.
+pub const LOG_CALLS: usize = 3;
+
 pub const LOG_CATEGORIES: &[(&str, &str)] = &[
     (
         "logStatusError",
@@ -653,5 +662,19 @@ mod tests {
                 .iter()
                 .any(|(i, _)| name(*i).starts_with("wearGrid"))
         );
+    }
+}
+
+#[cfg(test)]
+mod log_category_tests {
+    use super::*;
+
+    #[test]
+    fn the_named_indices_name_their_categories() {
+        assert_eq!(LOG_CATEGORIES[LOG_ERROR].0, "logStatusError");
+        assert_eq!(LOG_CATEGORIES[LOG_WARNING].0, "logStatusWarning");
+        assert_eq!(LOG_CATEGORIES[LOG_EVENTS].0, "logEvents");
+        assert_eq!(LOG_CATEGORIES[LOG_CALLS].0, "logCalls");
+        assert_eq!(LOG_CATEGORIES.len(), 4);
     }
 }

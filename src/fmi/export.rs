@@ -13,6 +13,7 @@ use std::ffi::{CStr, CString, c_char, c_int};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::ptr;
 
+use super::description::LOG_ERROR;
 use super::fmu_state;
 use super::instance::{Instance, LogFn, State, Status, allowed};
 use super::types::*;
@@ -696,7 +697,7 @@ unsafe fn status_query<T>(
                 _ => {
                     inst.log(
                         Status::Discard,
-                        0,
+                        LOG_ERROR,
                         &format!(
                             "{func}: status kind {kind} is not available from this FMU (steps are synchronous)"
                         ),

@@ -30,7 +30,7 @@ use std::ffi::{CStr, CString, c_char};
 use std::path::PathBuf;
 
 use super::config::{Evaluator, Guess, Parameters, STATUS_MORE_PATCHES};
-use super::description::{LOG_CATEGORIES, guid};
+use super::description::{LOG_CALLS, LOG_CATEGORIES, LOG_ERROR, LOG_EVENTS, LOG_WARNING, guid};
 use super::si::{WrwResult, WrwState, WrwWheel};
 use super::uri::resource_dir;
 use super::variables::{
@@ -414,7 +414,7 @@ pub struct Instance {
     api: Api,
     name: String,
     logger: LogFn,
-    log_on: [bool; 4],
+    log_on: [bool; LOG_CATEGORIES.len()],
     resources: Option<PathBuf>,
     vars: Vec<Var>,
     index: Index,
@@ -548,7 +548,7 @@ impl Instance {
                     Api::Fmi2 => msg,
                     Api::Fmi3 => fmi3_words(&msg),
                 };
-                inst.log(Status::Warning, 1, &msg);
+                inst.log(Status::Warning, LOG_WARNING, &msg);
             }
         }
         Ok(inst)
@@ -614,20 +614,20 @@ impl Instance {
 
     /// Log an error of `func` (always reported).
     pub fn error(&self, func: &str, msg: &str) -> Status {
-        self.log(Status::Error, 0, &format!("{func}: {msg}"));
+        self.log(Status::Error, LOG_ERROR, &format!("{func}: {msg}"));
         Status::Error
     }
 
     /// Whether debug-logging a call is on (the caller formats only then).
     pub fn logs_calls(&self) -> bool {
-        self.log_on[3]
+        self.log_on[LOG_CALLS]
     }
 
     /// Log a call by its function name (category logCalls).
     pub fn log_call(&self, func: &str) {
         self.log(
             Status::Ok,
-            3,
+            LOG_CALLS,
             &format!("{func} (state {})", self.v.state.name()),
         );
     }
@@ -664,18 +664,18 @@ impl Instance {
             return Status::Error;
         }
         if categories.is_empty() {
-            self.log_on[2] = on;
-            self.log_on[3] = false;
+            self.log_on[LOG_EVENTS] = on;
+            self.log_on[LOG_CALLS] = false;
             return Status::Ok;
         }
         for c in categories {
             if *c == "logAll" {
-                self.log_on[2] = on;
-                self.log_on[3] = on;
+                self.log_on[LOG_EVENTS] = on;
+                self.log_on[LOG_CALLS] = on;
                 continue;
             }
             match LOG_CATEGORIES.iter().position(|(n, _)| n == c) {
-                Some(0) | Some(1) => {} // always on
+                Some(LOG_ERROR) | Some(LOG_WARNING) => {} // always on
                 Some(k) => self.log_on[k] = on,
                 None => {
                     let names: Vec<&str> = LOG_CATEGORIES.iter().map(|c| c.0).collect();
@@ -995,7 +995,7 @@ impl Instance {
         self.v.wear.mark_update();
         self.v.dirty = true;
         self.v.ints[(VR_PROFILE_UPDATES - INT_VR.0) as usize] = k as i32;
-        if self.log_on[2] {
+        if self.log_on[LOG_EVENTS] {
             let msg = format!(
                 "t = {} s: profile update {k} after {} m rolled: the contact runs on the worn wheels now (largest depth {:.6} m)",
                 self.v.time,
@@ -1008,7 +1008,7 @@ impl Instance {
                     .fold(0.0f64, |a, &b| a.max(b))
                     * 1e-3
             );
-            self.log(Status::Ok, 2, &msg);
+            self.log(Status::Ok, LOG_EVENTS, &msg);
         }
         Ok(())
     }
@@ -1047,7 +1047,7 @@ impl Instance {
                 self.v.dirty = false;
                 if r.status & STATUS_NOT_CONVERGED != 0 {
                     let msg = not_converged_message(self.v.time, &st, &r, per_wheel);
-                    self.log(Status::Warning, 1, &msg);
+                    self.log(Status::Warning, LOG_WARNING, &msg);
                     return Ok(Status::Warning);
                 }
                 Ok(Status::Ok)
@@ -1109,7 +1109,7 @@ impl Instance {
                         slot.map_or(0.0, |j| (o.get)(&w.patches[j]));
                 }
             }
-            if self.log_on[2] {
+            if self.log_on[LOG_EVENTS] {
                 for k in 0..FMU_PATCHES {
                     let after = self.v.tracker.slots[s][k];
                     if before[k].is_some() != after.is_some() {
@@ -1126,7 +1126,7 @@ impl Instance {
                                 k + 1
                             ),
                         };
-                        self.log(Status::Ok, 2, &msg);
+                        self.log(Status::Ok, LOG_EVENTS, &msg);
                     }
                 }
             }
@@ -1140,7 +1140,7 @@ impl Instance {
                 "t = {} s: a negative wheel load was clamped to 0 N (reported when it first happens; see the output status)",
                 self.v.time
             );
-            self.log(Status::Warning, 1, &msg);
+            self.log(Status::Warning, LOG_WARNING, &msg);
         }
         self.v.last_status = status;
         self.v.ints[(VR_STATUS - INT_VR.0) as usize] = status as i32;
