@@ -59,6 +59,9 @@ def parse_args(argv=None):
     ap.add_argument("--worn-profile", default=None,
                     help="measured worn LMA profile (y, z mm, wheel profile frame) instead of the "
                          "simulated one of results/paper/")
+    ap.add_argument("--host", choices=("auto", "compiled", "python"), default="auto",
+                    help="the loop's host: the compiled one (target/release/wrw_vehicle, built when "
+                         "missing; auto) or the Python loop (python)")
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--level", choices=("low", "high"), default="low")
     ap.add_argument("--band", default="1:150")
@@ -145,9 +148,11 @@ def run_case(key: str, label: str, wheel: str, args) -> dict:
     track = build_track(args, cfg.x_start + args.distance + 15.0, ramp_start)
     same = getattr(args, "shadow_same_slip", False)
     shadow_slip = args.drive_slip if same else [s for s in SLIPS if s != args.drive_slip][0]
+    name_d, name_s = ("drive", "shadow") if same else (args.drive_slip, shadow_slip)
+    if getattr(args, "host", "python") in ("auto", "compiled"):
+        return run_case_compiled(key, label, wheel, args, cfg, track, params, speed, shadow_slip, name_d, name_s, log)
     units, desc, clean_a = cosim.make_contacts("fmu", args.fmu, fmu_parameters(args, wheel, args.drive_slip), log)
     shadows, _, clean_b = cosim.make_contacts("fmu", args.fmu, fmu_parameters(args, wheel, shadow_slip), log)
-    name_d, name_s = ("drive", "shadow") if same else (args.drive_slip, shadow_slip)
     if not all(u.has_wear for u in units):
         raise RuntimeError(f"{args.fmu}: this FMU has no wear outputs (S.wearDepth[i])")
     history = []
@@ -172,6 +177,10 @@ def run_case(key: str, label: str, wheel: str, args) -> dict:
     finally:
         clean_a()
         clean_b()
+    return _case_result(key, label, wheel, args, res, history, grid, desc, track, speed, params, shadow_slip)
+
+
+def _case_result(key, label, wheel, args, res, history, grid, desc, track, speed, params, shadow_slip):
     stats = run_statistics(res, speed, args.settle, params.static_wheel_load)
     return {"key": key, "label": label, "wheel": wheel, "grid": grid, "history": history,
             "timing": res.timing, "failure": res.info["failure"], "distance_m": res.info["distance_m"],
@@ -180,6 +189,24 @@ def run_case(key: str, label: str, wheel: str, args) -> dict:
             "status_or": res.info["status_or"], "stats": stats, "contact": desc,
             "track": {"source": track.source, **track.info}, "drive_slip": args.drive_slip,
             "shadow_slip": shadow_slip, "step": args.step, "shadow_every": args.shadow_every}
+
+
+def run_case_compiled(key, label, wheel, args, cfg, track, params, speed, shadow_slip, name_d, name_s, log) -> dict:
+    """`run_case` on the compiled host (docs/vehicle-run.md §8): the same run, checkpoints renamed
+    to the slips' names."""
+    from . import compiled
+
+    log(f"[{key}] {label}: {args.distance:.0f} m, step {args.step * 1e3:g} ms, drive {args.drive_slip}, "
+        f"shadow {shadow_slip} every {args.shadow_every} step(s), compiled host; {track.source}")
+    res, hist = compiled.run_compiled(track, cfg, fmu_parameters(args, wheel, args.drive_slip),
+                                      fmu_parameters(args, wheel, shadow_slip), fmu_path=args.fmu,
+                                      params=params, log=log, name=key)
+    history = [{"run_m": h["run_m"], "settle": h["settle"], name_d: h["drive"], name_s: h["shadow"],
+                "tgamma_" + name_d: h["tgamma_drive"], "tgamma_" + name_s: h["tgamma_shadow"]}
+               for h in hist]
+    grid = res.info.get("wear_grid")
+    desc = f"WheelRailWear FMU {args.fmu} on the compiled host (target/release/wrw_vehicle, RK4)"
+    return _case_result(key, label, wheel, args, res, history, grid, desc, track, speed, params, shadow_slip)
 
 
 def run_statistics(res, speed, settle_m, static_load) -> dict:

@@ -296,11 +296,12 @@ def test_wear_scaling_and_findings_on_known_numbers():
 
 
 @pytest.mark.skipif(not HAVE_FMU, reason="no target/fmu/WheelRailWear.fmu")
-def test_short_wear_study_fmu(tmp_path):
+@pytest.mark.parametrize("host", ["compiled", "python"])
+def test_short_wear_study_fmu(tmp_path, host):
     """The wear study's short version with the FMU (RNHM, the standard LMA, 120 m, 1 ms, the
-    plane shadows every 4 steps): it completes, the loads average the static one, both wear
-    distributions are positive on the tread, and W_C/W_P stays within a factor of 1.5."""
-    args = wear_study.parse_args(["--distance", "120", "--settle", "30", "--step", "1e-3",
+    plane shadows every 4 steps), on either host: it completes, the loads average the static one,
+    both wear distributions are positive on the tread, and W_C/W_P stays within a factor of 1.5."""
+    args = wear_study.parse_args(["--host", host, "--distance", "120", "--settle", "30", "--step", "1e-3",
                                   "--shadow-every", "4", "--cases", "standard", "--checkpoints", "2",
                                   "--progress", "0", "--out", str(tmp_path), "--no-plots"])
     case = wear_study.run_case("standard", "standard LMA", "LMA", args)
