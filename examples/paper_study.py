@@ -375,7 +375,9 @@ def print_summary(a, img, page, results, meas, worn_path, worn_label, worn_depth
     ag = lambda f: f["abs_diff"] / f["total"] if f["total"] > 0 else float("nan")
     pos = fs["position"] + fw["position"]
     L = ["", f"== the paper's study: done in {seconds:.0f} s" + (" (quick mode)" if a.quick else "")]
-    L.append(f"   CSV      {a.out}/sweep_standard.csv, sweep_worn.csv" + ("" if worn_depth is None else f", {os.path.basename(worn_path)}"))
+    written = os.path.dirname(worn_path) == a.out   # the simulated wheel is written there
+    L.append(f"   CSV      {a.out}/sweep_standard.csv, sweep_worn.csv" + (f", {os.path.basename(worn_path)}" if written else ""))
+    L.append(f"   worn LMA {worn_path}")
     L.append(f"   figures  {img}/fig1_rigid_slip_standard.png … fig4_wear_worn.png")
     L.append(f"   report   {page}")
     if worn_depth is not None:

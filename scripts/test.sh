@@ -81,6 +81,6 @@ quick=target/quick-study
 rm -rf "$quick"
 .venv/bin/python examples/paper_study.py --quick --fmu target/fmu/WheelRailWear.fmu --out "$quick/results" --docs "$quick/docs" >/dev/null
 test -s "$quick/docs/paper-study.md" && test -s "$quick/docs/img/paper/fig4_wear_worn.png" && test -s "$quick/results/sweep_worn.csv" \
-  && test -s "$quick/results/LMA_worn_83000km_simulated.txt"
+  && grep -q "the wear-evolution campaign's, 83 000 km" "$quick/docs/paper-study.md"
 rm -rf "$quick"
 echo "== all tests passed in $(( $(date +%s) - start )) s" >&2
