@@ -11,8 +11,9 @@ The measures, fixed before the campaigns ran (docs/wear-evolution.md §4):
   against the measured −25 … +25 mm about the rolling circle (Tao et al. 2017, CRH3 S1002CN,
   Wuhan–Guangzhou);
 - **conicity** (EN 15302, 3 mm and 2 mm amplitude) and the flange measures against distance;
-- **convergence**: at the last common distance (250 000 km when reached), the largest depth and the
-  3 mm conicity of each variant against the base campaign, relative, against the 10 % criterion.
+- **convergence**: at 250 000 km — or, where a variant did not get there, at every distance where
+  it and the base both made an update step — the largest depth and the 3 mm conicity of each
+  variant against the base campaign, relative, against the 10 % criterion.
 
 Usage: python -m wheelrailwear.evolution_report [--docs DIR]
 """
@@ -224,16 +225,20 @@ def rates(run: Run) -> dict:
 
 
 def convergence_table(base: Run, variants: list[tuple[str, Run]]) -> list[str]:
-    L = ["| variant | compared at (km) | largest depth base / variant (mm) | change | conicity 3 mm base / variant | change | within 10 % |",
+    """Each variant against the base at every distance where both made an update step (no
+    interpolation between steps: a profile between two steps is not a result of either)."""
+    L = ["| variant | at (km) | largest depth base / variant (mm) | change | conicity 3 mm base / variant | change | within 10 % |",
          "|---|---|---|---|---|---|---|"]
     for label, v in variants:
-        km = min(base.km()[-1], v.km()[-1])
-        d0, d1 = base.at("max_depth_mm", km), v.at("max_depth_mm", km)
-        c0, c1 = base.at("conicity_3mm", km), v.at("conicity_3mm", km)
-        rd, rc = (d1 - d0) / d0, (c1 - c0) / c0
-        ok = "yes" if abs(rd) <= 0.10 and abs(rc) <= 0.10 else "**no**"
-        L.append(f"| {label} | {km:.0f} | {d0:.3f} / {d1:.3f} | {100 * rd:+.1f} % | {c0:.4f} / {c1:.4f} | "
-                 f"{100 * rc:+.1f} % | {ok} |")
+        for km in v.km()[1:]:
+            if not np.any(np.abs(base.km() - km) < 1.0):
+                continue
+            d0, d1 = base.at("max_depth_mm", km), v.at("max_depth_mm", km)
+            c0, c1 = base.at("conicity_3mm", km), v.at("conicity_3mm", km)
+            rd, rc = (d1 - d0) / d0, (c1 - c0) / c0
+            ok = "yes" if abs(rd) <= 0.10 and abs(rc) <= 0.10 else "**no**"
+            L.append(f"| {label} | {km:.0f} | {d0:.3f} / {d1:.3f} | {100 * rd:+.1f} % | {c0:.4f} / {c1:.4f} | "
+                     f"{100 * rc:+.1f} % | {ok} |")
     return L
 
 
