@@ -697,3 +697,68 @@ fn debug_logging_categories() {
     }
     drop(c);
 }
+
+/// Issue 14 item 5 (fmusim's restart): a state deserialised into an instance fresh from
+/// fmi2Instantiate, with no initialization mode, reads back the saved outputs bit for bit at once
+/// (no evaluation: the state's outputs belong to its inputs) and continues bit for bit, with and
+/// without new inputs.
+#[test]
+fn a_state_restored_into_an_uninitialised_instance_reproduces_the_run_bit_for_bit() {
+    let vrs = all_real_vrs();
+    let bits = |c: &Fmu| -> Vec<u64> {
+        let (s, x) = c.get_reals(&vrs);
+        assert!(s <= 1);
+        x.iter().map(|v| v.to_bits()).collect()
+    };
+    // held inputs: steps with no fmi2SetReal in between, then steps with new inputs
+    let go = |c: &Fmu| -> Vec<u64> {
+        let mut out = bits(c);
+        for k in 0..5 {
+            assert!(c.do_step(0.015 + k as f64 * 1e-3, 1e-3) <= 1);
+            out.extend(bits(c));
+        }
+        out.extend(run_steps(c, 10, 0.020, 0.0));
+        out
+    };
+    // the defaults (RNHM, prescribed load), and Hertz in both normal modes
+    for mode in [0, 1, 2] {
+        let log = Log::default();
+        let c = Fmu::new("a", &log);
+        if mode > 0 {
+            assert_eq!(
+                c.set_ints(&[(vr("normalMode"), mode), (vr("contactModel"), 1)]),
+                0
+            );
+            assert_eq!(c.set_reals(&[(vr("ws.z"), -8e-5)]), 0);
+        }
+        assert_eq!(c.initialise(), 0);
+        run_steps(&c, 15, 0.0, 0.0);
+        let mut st = std::ptr::null_mut();
+        // SAFETY: live instance and states.
+        let bytes = unsafe {
+            assert_eq!(fmi2GetFMUstate(c.raw(), &mut st), 0);
+            let mut size = 0usize;
+            assert_eq!(fmi2SerializedFMUstateSize(c.raw(), st, &mut size), 0);
+            let mut bytes = vec![0 as std::ffi::c_char; size];
+            assert_eq!(
+                fmi2SerializeFMUstate(c.raw(), st, bytes.as_mut_ptr(), size),
+                0
+            );
+            assert_eq!(fmi2FreeFMUstate(c.raw(), &mut st), 0);
+            bytes
+        };
+        let first = go(&c);
+        let d = Fmu::new("fresh", &log);
+        let mut st2 = std::ptr::null_mut();
+        // SAFETY: live instance, the bytes of a serialised state.
+        unsafe {
+            assert_eq!(
+                fmi2DeSerializeFMUstate(d.raw(), bytes.as_ptr(), bytes.len(), &mut st2),
+                0
+            );
+            assert_eq!(fmi2SetFMUstate(d.raw(), st2), 0);
+            assert_eq!(fmi2FreeFMUstate(d.raw(), &mut st2), 0);
+        }
+        same(&go(&d), &first, &format!("fresh instance, mode {mode}"));
+    }
+}

@@ -304,6 +304,29 @@ fn fmu_state_round_trips_through_serialisation() {
         assert_eq!(fmi3SetFMUState(d.raw(), st2), 0);
         let again: Vec<Vec<u64>> = (5..10).map(|k| step(&d, k)).collect();
         assert_eq!(first, again);
+        // issue 14 item 5: into an instance fresh from fmi3InstantiateCoSimulation (no
+        // initialization mode, as fmusim's restart): the saved outputs read back at once, and
+        // steps on held inputs continue bit for bit
+        let held = |c: &Fmu3| {
+            let mut out = vec![reals_fmi3(c)];
+            for k in 10..13 {
+                assert_eq!(c.do_step(k as f64 * 1e-3, 1e-3).0, 0);
+                out.push(reals_fmi3(c));
+            }
+            out
+        };
+        let mut st4 = ptr::null_mut();
+        assert_eq!(fmi3GetFMUState(c.raw(), &mut st4), 0);
+        let mut b4 = vec![0u8; size];
+        assert_eq!(fmi3SerializeFMUState(c.raw(), st4, b4.as_mut_ptr(), size), 0);
+        let want = held(&c);
+        let e = Fmu3::new("fresh", &log);
+        let mut st5 = ptr::null_mut();
+        assert_eq!(fmi3DeserializeFMUState(e.raw(), b4.as_ptr(), size, &mut st5), 0);
+        assert_eq!(fmi3SetFMUState(e.raw(), st5), 0);
+        assert_eq!(held(&e), want, "fresh instance, held inputs");
+        assert_eq!(fmi3FreeFMUState(c.raw(), &mut st4), 0);
+        assert_eq!(fmi3FreeFMUState(e.raw(), &mut st5), 0);
         // an FMI 2.0 instance refuses the FMI 3.0 serialisation (another token)
         let two = Fmu::new("two", &log);
         let mut st3 = ptr::null_mut();

@@ -1238,7 +1238,11 @@ impl Instance {
             self.v.state,
             State::InitializationMode | State::StepComplete
         );
-        if wants_output && live && (self.v.dirty || self.params_dirty) {
+        // the outputs are evaluated again only when an input or parameter was set since they were
+        // made: a restored state's outputs belong to its inputs, even in an instance whose model
+        // is still to be built (fmusim's restart), and an evaluation from the state's warm start
+        // need not repeat them bit for bit
+        if wants_output && live && self.v.dirty {
             return self.evaluate(func);
         }
         if wants_output && live {
@@ -1467,11 +1471,15 @@ impl Instance {
             }
         }
         let mut status = self.outputs_status();
-        if self.v.dirty || self.params_dirty {
+        if self.v.dirty {
             match self.evaluate(F) {
                 Ok(s) => status = s,
                 Err(s) => return s,
             }
+        } else if let Err(s) = self.ensure_model(F) {
+            // a restored state's outputs stand (see `refresh`); the step needs the model's
+            // parameters (the wear scale, the profile update)
+            return s;
         }
         // A step that would take an accumulated output out of its documented range is refused
         // before anything changes: time, distance and the accumulated wear stay as they were.
