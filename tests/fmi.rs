@@ -227,9 +227,13 @@ fn guid_and_type_are_checked_at_instantiation() {
         let c = fmi2Instantiate(n.as_ptr(), 1, bad.as_ptr(), std::ptr::null(), &cb, 0, 0);
         assert!(c.is_null());
         assert!(messages(&log).contains("GUID"), "{}", messages(&log));
-        let c = fmi2Instantiate(n.as_ptr(), 0, good.as_ptr(), std::ptr::null(), &cb, 0, 0);
+        let c = fmi2Instantiate(n.as_ptr(), 2, good.as_ptr(), std::ptr::null(), &cb, 0, 0);
         assert!(c.is_null());
-        assert!(messages(&log).contains("co-simulation"));
+        assert!(
+            messages(&log).contains("neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)"),
+            "{}",
+            messages(&log)
+        );
         // NULL logger and NULL callbacks: no instance, no crash
         let mut nolog = cb;
         nolog.logger = None;
@@ -345,18 +349,21 @@ fn state_machine_refuses_illegal_calls_with_a_message() {
         );
         // not-supported functions report so
         assert_eq!(fmi2CancelStep(c.raw()), 3);
+        // a derivative with respect to something that is not an input is refused
+        let (unknown, known, seed, mut out) = ([vr("left.Fy")], [vr("distance")], [1.0], [0.0]);
         assert_eq!(
             fmi2GetDirectionalDerivative(
                 c.raw(),
-                std::ptr::null(),
-                0,
-                std::ptr::null(),
-                0,
-                std::ptr::null(),
-                std::ptr::null_mut()
+                unknown.as_ptr(),
+                1,
+                known.as_ptr(),
+                1,
+                seed.as_ptr(),
+                out.as_mut_ptr()
             ),
             3
         );
+        assert!(messages(&log).contains("is not an input"), "{}", messages(&log));
         assert_eq!(fmi2Reset(c.raw()), 0);
         assert_eq!(c.initialise(), 0);
     }

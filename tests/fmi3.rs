@@ -227,6 +227,7 @@ fn token_null_pointers_and_unsupported_functions() {
             fmi3EnterContinuousTimeMode(c),
             fmi3SetTime(c, 0.0),
             fmi3GetNumberOfContinuousStates(c, ptr::null_mut()),
+            // a scalar count that does not match
             fmi3GetDirectionalDerivative(
                 c,
                 ptr::null(),
@@ -234,7 +235,7 @@ fn token_null_pointers_and_unsupported_functions() {
                 ptr::null(),
                 0,
                 ptr::null(),
-                0,
+                1,
                 ptr::null_mut(),
                 0,
             ),
@@ -247,7 +248,8 @@ fn token_null_pointers_and_unsupported_functions() {
         assert_eq!(fmi3Terminate(c), 0);
         assert_eq!(fmi3Reset(c), 0);
         fmi3FreeInstance(c);
-        // model exchange and scheduled execution are refused through the logger
+        // model exchange is the same instance (tests/fmi_me.rs); scheduled execution is refused
+        // through the logger
         let env = &log as *const Log as *mut c_void;
         let me = fmi3InstantiateModelExchange(
             name.as_ptr(),
@@ -258,7 +260,8 @@ fn token_null_pointers_and_unsupported_functions() {
             env,
             None,
         );
-        assert!(me.is_null());
+        assert!(!me.is_null());
+        fmi3FreeInstance(me);
         // a NULL instance is refused, not dereferenced
         assert_eq!(fmi3Terminate(ptr::null_mut()), 3);
         fmi3FreeInstance(ptr::null_mut());

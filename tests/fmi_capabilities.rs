@@ -11,13 +11,16 @@ use fmi_support::*;
 use wheel_rail_wear::fmi3::host::Fmu3;
 
 /// The attributes of the `<CoSimulation>` element of a model description.
-fn capabilities(xml: &str) -> BTreeMap<String, String> {
+fn capabilities(xml: &str) -> Vec<(String, BTreeMap<String, String>)> {
     use quick_xml::events::Event;
     let mut r = quick_xml::Reader::from_str(xml);
+    let mut out = Vec::new();
     loop {
         match r.read_event().expect("well-formed XML") {
-            Event::Empty(e) | Event::Start(e) if e.name().as_ref() == b"CoSimulation" => {
-                return e
+            Event::Empty(e) | Event::Start(e)
+                if matches!(e.name().as_ref(), b"CoSimulation" | b"ModelExchange") =>
+            {
+                let attrs = e
                     .attributes()
                     .flatten()
                     .map(|a| {
@@ -27,8 +30,9 @@ fn capabilities(xml: &str) -> BTreeMap<String, String> {
                         )
                     })
                     .collect();
+                out.push((String::from_utf8_lossy(e.name().as_ref()).into_owned(), attrs));
             }
-            Event::Eof => panic!("no CoSimulation element"),
+            Event::Eof => return out,
             _ => {}
         }
     }
@@ -194,13 +198,123 @@ fn no_memory_callbacks() {
     }
 }
 
-/// The exercise of each capability flag.
-fn exercise(flag: &str) -> Option<fn()> {
+/// Model exchange: get, set and serialise a state in continuous-time mode, restore it into a
+/// fresh instance; the continuations are bit-identical (both versions; tests/fmi_me.rs has more).
+fn model_exchange_state() {
+    let log = Log::default();
+    let c = Fmu::new_me("me", &log);
+    let d = Fmu::new_me("fresh", &log);
+    assert_eq!(c.initialise(), 0);
+    // SAFETY: live instances and their states; the buffer holds the size asked for.
+    unsafe {
+        use wheel_rail_wear::fmi::export::*;
+        let mut info = wheel_rail_wear::fmi::types::EventInfo2::default();
+        assert_eq!(fmi2NewDiscreteStates(c.raw(), &mut info), 0);
+        assert_eq!(fmi2EnterContinuousTimeMode(c.raw()), 0);
+        let step = |t: f64| {
+            let (mut e, mut term) = (0, 0);
+            assert_eq!(fmi2SetTime(c.raw(), t), 0);
+            assert_eq!(c.set_reals(&[(101, t)]), 0);
+            assert_eq!(fmi2CompletedIntegratorStep(c.raw(), 1, &mut e, &mut term), 0);
+            c.get_reals(&all_real_vrs()).1
+        };
+        step(1e-3);
+        let mut st = std::ptr::null_mut();
+        assert_eq!(fmi2GetFMUstate(c.raw(), &mut st), 0);
+        let a = step(2e-3);
+        assert_eq!(fmi2SetFMUstate(c.raw(), st), 0);
+        assert_eq!(step(2e-3), a);
+        let mut n = 0;
+        assert_eq!(fmi2SerializedFMUstateSize(c.raw(), st, &mut n), 0);
+        let mut b = vec![0; n];
+        assert_eq!(fmi2SerializeFMUstate(c.raw(), st, b.as_mut_ptr(), n), 0);
+        let mut st2 = std::ptr::null_mut();
+        assert_eq!(fmi2DeSerializeFMUstate(d.raw(), b.as_ptr(), n, &mut st2), 0);
+        assert_eq!(fmi2SetFMUstate(d.raw(), st2), 0);
+        let (mut e, mut term) = (0, 0);
+        assert_eq!(fmi2SetTime(d.raw(), 2e-3), 0);
+        assert_eq!(d.set_reals(&[(101, 2e-3)]), 0);
+        assert_eq!(fmi2CompletedIntegratorStep(d.raw(), 1, &mut e, &mut term), 0);
+        assert_eq!(d.get_reals(&all_real_vrs()).1, a);
+        fmi2FreeFMUstate(c.raw(), &mut st);
+        fmi2FreeFMUstate(d.raw(), &mut st2);
+    }
+    let e = Fmu3::new_me("me3", &log);
+    assert_eq!(e.initialise(), 0);
+    // SAFETY: as above.
+    unsafe {
+        use wheel_rail_wear::fmi3::export::*;
+        let mut st = std::ptr::null_mut();
+        assert_eq!(fmi3GetFMUState(e.raw(), &mut st), 0);
+        let a = e.get_f64(&[1002, 12000], 202).1;
+        assert_eq!(e.set_f64(&[(101, 1e-3)]), 0);
+        assert_ne!(e.get_f64(&[1002, 12000], 202).1, a);
+        assert_eq!(fmi3SetFMUState(e.raw(), st), 0);
+        assert_eq!(e.get_f64(&[1002, 12000], 202).1, a);
+        assert_eq!(fmi3FreeFMUState(e.raw(), &mut st), 0);
+    }
+}
+
+/// providesDirectionalDerivative(s): the derivative of left.Fy along ws.y equals a central
+/// difference from outside to 1e-3 (tests/fmi_me.rs checks every input and both contact models).
+fn directional_derivative() {
+    let log = Log::default();
+    let c = Fmu::new("d", &log);
+    assert_eq!(penetration_hertz(&c), 0);
+    assert_eq!(c.set_reals(&[(101, 3e-3), (102, -8e-5)]), 0);
+    assert_eq!(c.initialise(), 0);
+    let (s, d) = c.derivative(&[1001, 1002], &[101], &[1.0]);
+    assert_eq!(s, 0, "{}", messages(&log));
+    let h = 1e-6;
+    assert_eq!(c.set_reals(&[(101, 3e-3 + h)]), 0);
+    let p = c.get_reals(&[1001, 1002]).1;
+    assert_eq!(c.set_reals(&[(101, 3e-3 - h)]), 0);
+    let m = c.get_reals(&[1001, 1002]).1;
+    for i in 0..2 {
+        let out = (p[i] - m[i]) / (2.0 * h);
+        assert!((d[i] - out).abs() <= 1e-3 * out.abs(), "{} vs {out}", d[i]);
+    }
+    let e = Fmu3::new("d3", &log);
+    assert_eq!(e.initialise(), 0);
+    assert_eq!(e.derivative(&[1001], &[101], &[1.0]).0, 0);
+}
+
+/// needsCompletedIntegratorStep (FMI 3.0 model exchange): the distance accumulates at completed
+/// steps, not at the stages between them.
+fn completed_integrator_step() {
+    let log = Log::default();
+    let c = Fmu3::new_me("c", &log);
+    assert_eq!(c.initialise(), 0);
+    // SAFETY: a live instance; NULL out-arguments are allowed.
+    unsafe {
+        use wheel_rail_wear::fmi3::export::*;
+        let n = std::ptr::null_mut();
+        assert_eq!(fmi3UpdateDiscreteStates(c.raw(), n, n, n, n, n, std::ptr::null_mut()), 0);
+        assert_eq!(fmi3EnterContinuousTimeMode(c.raw()), 0);
+        let speed = c.get_f64(&[vr("speed")], 1).1[0];
+        assert_eq!(fmi3SetTime(c.raw(), 2e-3), 0);
+        assert_eq!(c.get_f64(&[vr("distance")], 1).1[0], 0.0);
+        let (mut e, mut t) = (true, true);
+        assert_eq!(fmi3CompletedIntegratorStep(c.raw(), true, &mut e, &mut t), 0);
+        let d = c.get_f64(&[vr("distance")], 1).1[0];
+        assert!((d - 2e-3 * speed).abs() < 1e-12, "{d}");
+    }
+}
+
+/// The exercise of each capability flag of the element (CoSimulation or ModelExchange).
+fn exercise(element: &str, flag: &str) -> Option<fn()> {
+    let me = element == "ModelExchange";
     Some(match flag {
         "canHandleVariableCommunicationStepSize" => variable_step_size,
+        "canGetAndSetFMUstate" | "canGetAndSetFMUState" if me => model_exchange_state,
+        "canSerializeFMUstate" | "canSerializeFMUState" if me => model_exchange_state,
         "canGetAndSetFMUstate" | "canGetAndSetFMUState" => get_and_set_state,
         "canSerializeFMUstate" | "canSerializeFMUState" => serialise_state,
         "canNotUseMemoryManagementFunctions" => no_memory_callbacks,
+        "providesDirectionalDerivative" | "providesDirectionalDerivatives" => {
+            directional_derivative
+        }
+        "needsCompletedIntegratorStep" => completed_integrator_step,
         _ => return None,
     })
 }
@@ -219,23 +333,28 @@ fn every_capability_set_is_exercised() {
     ];
     let mut exercised = Vec::new();
     for (which, xml) in &descriptions {
-        let caps = capabilities(xml);
-        for (flag, value) in &caps {
-            match value.as_str() {
-                "true" => {
-                    let f = exercise(flag).unwrap_or_else(|| {
-                        panic!("{which}: capability {flag} = true has no exercise in this test")
-                    });
-                    f();
-                    exercised.push(format!("{which} {flag}"));
+        let elements = capabilities(xml);
+        assert_eq!(elements.len(), 2, "{which}: ModelExchange and CoSimulation");
+        for (element, caps) in &elements {
+            for (flag, value) in caps {
+                match value.as_str() {
+                    "true" => {
+                        let f = exercise(element, flag).unwrap_or_else(|| {
+                            panic!(
+                                "{which} {element}: capability {flag} = true has no exercise in this test"
+                            )
+                        });
+                        f();
+                        exercised.push(format!("{which} {element} {flag}"));
+                    }
+                    "false" if flag == "canBeInstantiatedOnlyOncePerProcess" => many_instances(),
+                    _ => {}
                 }
-                "false" if flag == "canBeInstantiatedOnlyOncePerProcess" => many_instances(),
-                _ => {}
             }
         }
     }
     eprintln!("exercised: {}", exercised.join(", "));
-    assert_eq!(exercised.len(), 7, "{exercised:?}");
+    assert_eq!(exercised.len(), 17, "{exercised:?}");
 }
 
 #[test]

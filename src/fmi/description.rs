@@ -26,7 +26,7 @@
 //!   only a later profile update makes it depend on them); InputsAndGrid also on the grid's
 //!   placement ([`GRID_PARAMETERS`]).
 //! * **Steps** (`distance`, `S.wearIncrement[i]`, `S.wearDepth[i]`, `S.wearDepthMax`,
-//!   `S.wornArea`, `S.wornMass`, `profileUpdates`): they change only in `fmi2DoStep`, summing over
+//!   `S.wornArea`, `S.wornMass`, `profileUpdates`): they change only in `fmi2DoStep` (model exchange: `fmi2CompletedIntegratorStep`, events), summing over
 //!   the steps already taken (the step's increment uses the inputs held over it, set before the
 //!   step); setting an input changes none of them until the next step, so they depend on no input
 //!   at a communication point, and they are zero at the start (no initial dependency).
@@ -220,7 +220,11 @@ fn description_text(guid: &str) -> String {
     );
     let _ = writeln!(
         x,
-        "  <CoSimulation modelIdentifier=\"{MODEL_IDENTIFIER}\" needsExecutionTool=\"false\" canHandleVariableCommunicationStepSize=\"true\" canInterpolateInputs=\"false\" maxOutputDerivativeOrder=\"0\" canRunAsynchronuously=\"false\" canBeInstantiatedOnlyOncePerProcess=\"false\" canNotUseMemoryManagementFunctions=\"true\" canGetAndSetFMUstate=\"true\" canSerializeFMUstate=\"true\" providesDirectionalDerivative=\"false\"/>"
+        "  <ModelExchange modelIdentifier=\"{MODEL_IDENTIFIER}\" needsExecutionTool=\"false\" completedIntegratorStepNotNeeded=\"false\" canBeInstantiatedOnlyOncePerProcess=\"false\" canNotUseMemoryManagementFunctions=\"true\" canGetAndSetFMUstate=\"true\" canSerializeFMUstate=\"true\" providesDirectionalDerivative=\"true\"/>"
+    );
+    let _ = writeln!(
+        x,
+        "  <CoSimulation modelIdentifier=\"{MODEL_IDENTIFIER}\" needsExecutionTool=\"false\" canHandleVariableCommunicationStepSize=\"true\" canInterpolateInputs=\"false\" maxOutputDerivativeOrder=\"0\" canRunAsynchronuously=\"false\" canBeInstantiatedOnlyOncePerProcess=\"false\" canNotUseMemoryManagementFunctions=\"true\" canGetAndSetFMUstate=\"true\" canSerializeFMUstate=\"true\" providesDirectionalDerivative=\"true\"/>"
     );
     x.push_str("  <UnitDefinitions>\n");
     for (name, e) in UNITS {

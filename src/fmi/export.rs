@@ -1,5 +1,6 @@
-//! The exported FMI 2.0 co-simulation functions: every common and co-simulation function of the
-//! standard and no other `fmi2`-prefixed symbol.
+//! The exported FMI 2.0 functions: every common, model-exchange and co-simulation function of
+//! the standard and no other `fmi2`-prefixed symbol. The interface (fmi2ModelExchange or
+//! fmi2CoSimulation) is chosen at fmi2Instantiate; both run on the one [`Instance`].
 //!
 //! Each function checks its pointers, turns them into slices, and calls the safe
 //! [`Instance`] inside `std::panic::catch_unwind`: no panic crosses the
@@ -15,7 +16,7 @@ use std::ptr;
 
 use super::description::LOG_ERROR;
 use super::fmu_state;
-use super::instance::{Instance, LogFn, State, Status, allowed};
+use super::instance::{Instance, Interface, LogFn, State, Status, allowed};
 use super::types::*;
 use crate::handle;
 
@@ -121,9 +122,9 @@ pub extern "C" fn fmi2GetVersion() -> *const c_char {
     c"2.0".as_ptr()
 }
 
-/// Create an instance (co-simulation only). Returns NULL, with a message through the logger (or
-/// on stderr when there is no logger), if the GUID is not this FMU's, the type is not
-/// co-simulation, the resource location cannot be read, or a required pointer is NULL.
+/// Create an instance for model exchange or co-simulation. Returns NULL, with a message through
+/// the logger (or on stderr when there is no logger), if the GUID is not this FMU's, the type is
+/// neither, the resource location cannot be read, or a required pointer is NULL.
 ///
 /// # Safety
 /// The strings are NULL or NUL-terminated; `functions` is NULL or points to an
@@ -180,14 +181,18 @@ pub unsafe extern "C" fn fmi2Instantiate(
         if name.is_none() {
             return fail(log, "fmi2Instantiate: instanceName is NULL");
         }
-        if fmu_type != FMI2_CO_SIMULATION {
-            return fail(
-                log,
-                &format!(
-                    "fmi2Instantiate: fmuType = {fmu_type}: this FMU supports co-simulation (fmi2CoSimulation = 1) only"
-                ),
-            );
-        }
+        let interface = match fmu_type {
+            FMI2_MODEL_EXCHANGE => Interface::ModelExchange,
+            FMI2_CO_SIMULATION => Interface::CoSimulation,
+            _ => {
+                return fail(
+                    log,
+                    &format!(
+                        "fmi2Instantiate: fmuType = {fmu_type} is neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)"
+                    ),
+                );
+            }
+        };
         // SAFETY: the caller's contract.
         let Some(guid) = (unsafe { text(fmu_guid) }) else {
             return fail(log, "fmi2Instantiate: fmuGUID is NULL");
@@ -195,7 +200,10 @@ pub unsafe extern "C" fn fmi2Instantiate(
         // SAFETY: the caller's contract.
         let loc = unsafe { text(fmu_resource_location) };
         match Instance::new(&shown, &guid, loc.as_deref(), log, logging_on != 0) {
-            Ok(inst) => handle::new(TAG, inst) as Component,
+            Ok(mut inst) => {
+                inst.set_interface(interface);
+                handle::new(TAG, inst) as Component
+            }
             Err((log, msg)) => fail(log, &msg),
         }
     }));
@@ -545,30 +553,172 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     }
 }
 
-/// Not provided (providesDirectionalDerivative = false): fmi2Error.
+/// The directional derivative of the outputs `unknown` with respect to the inputs `known` along
+/// `dv_known` (a central difference inside the FMU: docs/fmu.md, "Directional derivatives").
 ///
 /// # Safety
-/// `c` as in [`fmi2FreeInstance`].
+/// `c` as in [`fmi2FreeInstance`]; `unknown`/`dv_unknown` hold `n_unknown` values, `known`/
+/// `dv_known` `n_known` (or are NULL when the count is 0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     c: Component,
-    _unknown: *const ValueReference,
-    _n_unknown: usize,
-    _known: *const ValueReference,
-    _n_known: usize,
-    _dv_known: *const Real,
-    _dv_unknown: *mut Real,
+    unknown: *const ValueReference,
+    n_unknown: usize,
+    known: *const ValueReference,
+    n_known: usize,
+    dv_known: *const Real,
+    dv_unknown: *mut Real,
 ) -> FmiStatus {
     const F: &str = "fmi2GetDirectionalDerivative";
     // SAFETY: the caller's contract.
     unsafe {
         call(c, F, |inst| {
-            inst.error(
-                F,
-                "not provided by this FMU (providesDirectionalDerivative = false)",
-            )
+            let Some(u) = slice(unknown, n_unknown) else {
+                return null_arg(inst, F, "vUnknown_ref");
+            };
+            let Some(k) = slice(known, n_known) else {
+                return null_arg(inst, F, "vKnown_ref");
+            };
+            let Some(dk) = slice(dv_known, n_known) else {
+                return null_arg(inst, F, "dvKnown");
+            };
+            let Some(du) = slice_mut(dv_unknown, n_unknown) else {
+                return null_arg(inst, F, "dvUnknown");
+            };
+            inst.directional_derivative(F, u, k, dk, du)
         })
     }
+}
+
+/// Model exchange: the time of the next evaluations.
+///
+/// # Safety
+/// `c` as in [`fmi2FreeInstance`].
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetTime(c: Component, time: Real) -> FmiStatus {
+    // SAFETY: the caller's contract.
+    unsafe { call(c, "fmi2SetTime", |i| i.set_time(time)) }
+}
+
+/// Model exchange: enter event mode (the wear accumulated up to the event).
+///
+/// # Safety
+/// `c` as in [`fmi2FreeInstance`].
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2EnterEventMode(c: Component) -> FmiStatus {
+    // SAFETY: the caller's contract.
+    unsafe { call(c, "fmi2EnterEventMode", |i| i.enter_event_mode()) }
+}
+
+/// Model exchange: the event's update (a due profile update is made here).
+///
+/// # Safety
+/// `c` as in [`fmi2FreeInstance`]; `info` points to a writable `fmi2EventInfo`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2NewDiscreteStates(c: Component, info: *mut EventInfo2) -> FmiStatus {
+    const F: &str = "fmi2NewDiscreteStates";
+    // SAFETY: the caller's contract.
+    unsafe {
+        call(c, F, |inst| {
+            if info.is_null() {
+                return null_arg(inst, F, "fmi2EventInfo*");
+            }
+            match inst.new_discrete_states() {
+                Ok(e) => {
+                    *info = EventInfo2 {
+                        new_discrete_states_needed: e.new_discrete_states_needed as Boolean,
+                        terminate_simulation: e.terminate_simulation as Boolean,
+                        nominals_of_continuous_states_changed: e.nominals_changed as Boolean,
+                        values_of_continuous_states_changed: e.values_changed as Boolean,
+                        next_event_time_defined: e.next_event_time.is_some() as Boolean,
+                        next_event_time: e.next_event_time.unwrap_or(0.0),
+                    };
+                    Status::Ok
+                }
+                Err(s) => s,
+            }
+        })
+    }
+}
+
+/// Model exchange: leave event mode for the integration.
+///
+/// # Safety
+/// `c` as in [`fmi2FreeInstance`].
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: Component) -> FmiStatus {
+    // SAFETY: the caller's contract.
+    unsafe {
+        call(c, "fmi2EnterContinuousTimeMode", |i| {
+            i.enter_continuous_time_mode()
+        })
+    }
+}
+
+/// Model exchange: an accepted integrator step (the wear and distance accumulate);
+/// `*enter_event_mode` asks for an event when a profile update is due.
+///
+/// # Safety
+/// `c` as in [`fmi2FreeInstance`]; the two flags point to writable fmi2Booleans.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
+    c: Component,
+    _no_set_fmu_state_prior_to_current_point: Boolean,
+    enter_event_mode: *mut Boolean,
+    terminate_simulation: *mut Boolean,
+) -> FmiStatus {
+    const F: &str = "fmi2CompletedIntegratorStep";
+    // SAFETY: the caller's contract.
+    unsafe {
+        call(c, F, |inst| {
+            if enter_event_mode.is_null() {
+                return null_arg(inst, F, "enterEventMode");
+            }
+            if terminate_simulation.is_null() {
+                return null_arg(inst, F, "terminateSimulation");
+            }
+            match inst.completed_integrator_step() {
+                Ok((s, event)) => {
+                    *enter_event_mode = event as Boolean;
+                    *terminate_simulation = 0;
+                    s
+                }
+                Err(s) => s,
+            }
+        })
+    }
+}
+
+macro_rules! no_states {
+    ($($(#[$doc:meta])* $name:ident($ptr:ty), $mask:expr, $what:literal;)*) => {
+        $(
+            $(#[$doc])*
+            ///
+            /// # Safety
+            /// `c` as in [`fmi2FreeInstance`]; the array is never read (its length must be 0).
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn $name(c: Component, _values: $ptr, n: usize) -> FmiStatus {
+                const F: &str = stringify!($name);
+                // SAFETY: the caller's contract.
+                unsafe { call(c, F, |inst| inst.no_continuous_states(F, $mask, n, $what)) }
+            }
+        )*
+    };
+}
+
+const ME_GET: u8 = allowed::INIT | allowed::EVENT | allowed::CONT | allowed::TERMINATED | allowed::ERROR;
+
+no_states! {
+    /// Model exchange: no continuous states (nx = 0).
+    fmi2SetContinuousStates(*const Real), allowed::CONT, "nx";
+    /// Model exchange: no continuous states (nx = 0).
+    fmi2GetContinuousStates(*mut Real), ME_GET, "nx";
+    /// Model exchange: no continuous states (nx = 0), so no derivatives.
+    fmi2GetDerivatives(*mut Real), ME_GET, "nx";
+    /// Model exchange: no event indicators (nz = 0).
+    fmi2GetEventIndicators(*mut Real), ME_GET, "ni";
+    /// Model exchange: no continuous states (nx = 0).
+    fmi2GetNominalsOfContinuousStates(*mut Real), ME_GET | allowed::INSTANTIATED, "nx";
 }
 
 /// Not supported (canInterpolateInputs = false: inputs are held over a step): fmi2Error.

@@ -84,6 +84,37 @@ impl<'a> Fmu<'a> {
         }
     }
 
+    /// fmi2Instantiate for model exchange, with a logger that appends to `log`.
+    pub fn new_me(name: &str, log: &'a Log) -> Fmu<'a> {
+        let cb = callbacks(log);
+        let n = CString::new(name).unwrap_or_default();
+        let g = CString::new(guid()).unwrap_or_default();
+        // SAFETY: as in `new`.
+        let c = unsafe { fmi2Instantiate(n.as_ptr(), 0, g.as_ptr(), std::ptr::null(), &cb, 0, 0) };
+        Fmu {
+            c,
+            _log: std::marker::PhantomData,
+        }
+    }
+
+    /// fmi2GetDirectionalDerivative of `unknowns` with respect to `knowns` along `seed`.
+    pub fn derivative(&self, unknowns: &[u32], knowns: &[u32], seed: &[f64]) -> (i32, Vec<f64>) {
+        let mut out = vec![0.0; unknowns.len()];
+        // SAFETY: as in set_reals; the arrays hold their lengths.
+        let s = unsafe {
+            fmi2GetDirectionalDerivative(
+                self.c,
+                unknowns.as_ptr(),
+                unknowns.len(),
+                knowns.as_ptr(),
+                knowns.len(),
+                seed.as_ptr(),
+                out.as_mut_ptr(),
+            )
+        };
+        (s, out)
+    }
+
     /// Whether fmi2Instantiate returned NULL.
     pub fn is_null(&self) -> bool {
         self.c.is_null()

@@ -35,13 +35,17 @@ use super::si::{WrwResult, WrwState, WrwWheel};
 use super::uri::resource_dir;
 use super::variables::{
     Causality, FMU_PATCHES, INPUTS, INT_PARAMS, INT_VR, PATCH_OUTPUTS, REAL_PARAMS, REAL_VR_END,
-    STR_PARAMS, STR_VR, Start, VR_DISTANCE, VR_PATCHES, VR_PROFILE_UPDATES, VR_STATUS, Var,
+    STR_PARAMS, STR_VR, Start, VR_DISTANCE, VR_SPEED, VR_PATCHES, VR_PROFILE_UPDATES, VR_STATUS, Var,
     VarType, Variability, WEAR_POINTS, WHEEL_OUTPUTS, WHEEL_WEAR_OUTPUTS, WHEELSET_OUTPUTS,
     WearArray, array_vr, patch_vr, variables, wheel_vr,
 };
 use super::variables::{DISTANCE_RANGE, WEAR_DEPTH_RANGE};
 use super::wear::{WearGeometry, WearState};
 use crate::model::{STATUS_CLAMPED, STATUS_NOT_CONVERGED};
+
+mod derivatives;
+mod model_exchange;
+pub use model_exchange::EventInfo;
 
 /// fmi2Status.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
@@ -72,6 +76,21 @@ pub enum State {
     Terminated,
     /// After an error: only getters, reset, set-state and free.
     Error,
+    /// Model exchange: after fmi2ExitInitializationMode, fmi2EnterEventMode or a completed step
+    /// that asked for an event (a profile update is made here, in fmi2NewDiscreteStates).
+    EventMode,
+    /// Model exchange: between fmi2EnterContinuousTimeMode and the next event; the integrator's
+    /// stages set time and inputs, and read the outputs.
+    ContinuousTimeMode,
+}
+
+/// The interface an instance serves, fixed at instantiation: one library, one variable table.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Interface {
+    /// Co-simulation: fmi2DoStep.
+    CoSimulation,
+    /// Model exchange: the importer's integrator, fmi2SetTime, fmi2CompletedIntegratorStep, events.
+    ModelExchange,
 }
 
 impl State {
@@ -83,6 +102,8 @@ impl State {
             State::StepComplete => "StepComplete",
             State::Terminated => "Terminated",
             State::Error => "Error",
+            State::EventMode => "EventMode",
+            State::ContinuousTimeMode => "ContinuousTimeMode",
         }
     }
     fn bit(self) -> u8 {
@@ -92,6 +113,8 @@ impl State {
             State::StepComplete => 4,
             State::Terminated => 8,
             State::Error => 16,
+            State::EventMode => 32,
+            State::ContinuousTimeMode => 64,
         }
     }
 }
@@ -108,12 +131,18 @@ pub mod allowed {
     pub const TERMINATED: u8 = 8;
     /// Error.
     pub const ERROR: u8 = 16;
+    /// EventMode (model exchange).
+    pub const EVENT: u8 = 32;
+    /// ContinuousTimeMode (model exchange).
+    pub const CONT: u8 = 64;
     /// Every state.
-    pub const ANY: u8 = 31;
+    pub const ANY: u8 = 127;
     /// The getters.
-    pub const GET: u8 = INIT | STEP | TERMINATED | ERROR;
+    pub const GET: u8 = INIT | STEP | EVENT | CONT | TERMINATED | ERROR;
     /// The setters.
-    pub const SET: u8 = INSTANTIATED | INIT | STEP;
+    pub const SET: u8 = INSTANTIATED | INIT | STEP | EVENT | CONT;
+    /// Initialised and running: a co-simulation step or a model-exchange mode.
+    pub const RUNNING: u8 = STEP | EVENT | CONT;
 }
 
 fn state_names(mask: u8) -> String {
@@ -123,6 +152,8 @@ fn state_names(mask: u8) -> String {
         State::StepComplete,
         State::Terminated,
         State::Error,
+        State::EventMode,
+        State::ContinuousTimeMode,
     ];
     let v: Vec<&str> = all
         .iter()
@@ -159,6 +190,9 @@ const FMI3_NAMES: &[(&str, &str)] = &[
     ("fmi2GetFMUstate", "fmi3GetFMUState"),
     ("fmi2SetFMUstate", "fmi3SetFMUState"),
     ("fmi2FreeFMUstate", "fmi3FreeFMUState"),
+    ("fmi2NewDiscreteStates", "fmi3UpdateDiscreteStates"),
+    ("fmi2GetDerivatives", "fmi3GetContinuousStateDerivatives"),
+    ("fmi2GetDirectionalDerivative", "fmi3GetDirectionalDerivative"),
     ("StepComplete", "StepMode"),
 ];
 
@@ -313,6 +347,11 @@ pub struct Snapshot {
     strings: Vec<CString>,
     tracker: Tracker,
     guess: Option<Guess>,
+    /// Model exchange, continuous-time mode: the warm start the last evaluation leaves, taken
+    /// over as `guess` at the next completed integrator step. Between completed steps every
+    /// evaluation starts from `guess`, so that its result depends on its inputs and the last
+    /// accepted point only, never on the integrator's trial stages.
+    stage_guess: Option<Guess>,
     dirty: bool,
     time: f64,
     start_time: f64,
@@ -320,13 +359,19 @@ pub struct Snapshot {
     last_status: u32,
     /// The accumulated wear.
     wear: WearState,
+    /// Model exchange: the time up to which the wear and distance are accumulated (the last
+    /// completed integrator step or event); co-simulation: the time.
+    step_start: f64,
+    /// Model exchange: a profile update is due, to be made at the next event.
+    update_pending: bool,
 }
 
 const STATE_MAGIC: &[u8; 8] = b"WRWFMU2\0";
 /// 3 since the load solves' warm start (the creep forces' vertical parts) is saved; 4 since it
 /// keeps the inputs' z and roll of the solve it starts from, the load roots' derivative gains and
 /// the loads, stiffnesses and arms that predict the next pose; 5 since it ends with a checksum.
-const STATE_VERSION: u32 = 5;
+/// 6 since model exchange: the new states, the time the accumulation reached, a pending update.
+const STATE_VERSION: u32 = 6;
 
 /// FNV-1a (64 bit) of `bytes`: the checksum a serialised state ends with. Every step is a
 /// bijection of the hash, so a change of any one byte is always detected; any other corruption
@@ -412,6 +457,12 @@ pub struct Wants {
 /// An FMU instance.
 pub struct Instance {
     api: Api,
+    interface: Interface,
+    /// Scratch copies of the values an evaluation writes, for the directional derivatives
+    /// (allocated once).
+    probe: (Vec<f64>, Vec<i32>),
+    /// While set, evaluations log nothing (the derivatives' evaluations at perturbed inputs).
+    quiet: bool,
     name: String,
     logger: LogFn,
     log_on: [bool; LOG_CATEGORIES.len()],
@@ -509,6 +560,9 @@ impl Instance {
         }
         let mut inst = Instance {
             api,
+            interface: Interface::CoSimulation,
+            probe: (vec![0.0; n_vars], vec![0; (INT_VR.1 - INT_VR.0) as usize]),
+            quiet: false,
             name: name.to_string(),
             logger,
             log_on: [true, true, logging_on, false],
@@ -529,12 +583,15 @@ impl Instance {
                 strings: vec![CString::default(); (STR_VR.1 - STR_VR.0) as usize],
                 tracker: Tracker::default(),
                 guess: None,
+                stage_guess: None,
                 dirty: true,
                 time: 0.0,
                 start_time: 0.0,
                 stop_time: None,
                 last_status: 0,
                 wear: WearState::new(WEAR_POINTS),
+                step_start: 0.0,
+                update_pending: false,
             },
         };
         inst.set_start_values();
@@ -708,6 +765,7 @@ impl Instance {
         }
         self.v.start_time = start;
         self.v.time = start;
+        self.v.step_start = start;
         self.v.stop_time = stop;
         Status::Ok
     }
@@ -736,13 +794,17 @@ impl Instance {
                 Err(s) => return s,
             }
         }
-        self.v.state = State::StepComplete;
+        self.v.state = match self.interface {
+            Interface::CoSimulation => State::StepComplete,
+            Interface::ModelExchange => State::EventMode,
+        };
+        self.v.step_start = self.v.time;
         status
     }
 
     /// fmi2Terminate.
     pub fn terminate(&mut self) -> Status {
-        if !self.allowed("fmi2Terminate", allowed::STEP) {
+        if !self.allowed("fmi2Terminate", allowed::RUNNING) {
             return Status::Error;
         }
         self.v.state = State::Terminated;
@@ -759,10 +821,13 @@ impl Instance {
         self.v.state = State::Instantiated;
         self.v.tracker = Tracker::default();
         self.v.guess = None;
+        self.v.stage_guess = None;
         self.v.time = 0.0;
         self.v.start_time = 0.0;
         self.v.stop_time = None;
         self.v.last_status = 0;
+        self.v.step_start = 0.0;
+        self.v.update_pending = false;
         Status::Ok
     }
 
@@ -1040,7 +1105,13 @@ impl Instance {
         match res {
             Ok(r) => {
                 let per_wheel = ev.params().normal_mode;
-                self.v.guess = ev.guess_after(&st, &r);
+                let next = ev.guess_after(&st, &r);
+                if self.v.state == State::ContinuousTimeMode {
+                    self.v.stage_guess = next;
+                } else {
+                    self.v.guess = next;
+                    self.v.stage_guess = next;
+                }
                 self.write_outputs(&r);
                 self.write_wear_of_evaluation(r.solved_omega);
                 self.check_output_ranges(func)?;
@@ -1109,7 +1180,7 @@ impl Instance {
                         slot.map_or(0.0, |j| (o.get)(&w.patches[j]));
                 }
             }
-            if self.log_on[LOG_EVENTS] {
+            if self.log_on[LOG_EVENTS] && !self.quiet {
                 for k in 0..FMU_PATCHES {
                     let after = self.v.tracker.slots[s][k];
                     if before[k].is_some() != after.is_some() {
@@ -1135,7 +1206,7 @@ impl Instance {
             self.v.reals[self.index.slot(o.vr)] = (o.get)(r);
         }
         let new = status & !self.v.last_status;
-        if new & STATUS_CLAMPED != 0 {
+        if new & STATUS_CLAMPED != 0 && !self.quiet {
             let msg = format!(
                 "t = {} s: a negative wheel load was clamped to 0 N (reported when it first happens; see the output status)",
                 self.v.time
@@ -1169,19 +1240,21 @@ impl Instance {
     fn check_settable(&self, func: &str, v: &Var) -> Result<(), Status> {
         let ok = match v.causality {
             Causality::Input => true,
-            Causality::Parameter => {
-                v.variability != Variability::Fixed
-                    || matches!(
-                        self.v.state,
-                        State::Instantiated | State::InitializationMode
-                    )
-            }
+            Causality::Parameter => match self.v.state {
+                State::Instantiated | State::InitializationMode => true,
+                // a tunable parameter changes at an event in model exchange
+                State::ContinuousTimeMode => false,
+                _ => v.variability != Variability::Fixed,
+            },
             _ => false,
         };
         if ok {
             return Ok(());
         }
         let why = match v.causality {
+            Causality::Parameter if v.variability != Variability::Fixed => {
+                "a tunable parameter is set in event mode (model exchange), not in continuous-time mode"
+            }
             Causality::Parameter => {
                 "it is a fixed parameter, which can be set only before fmi2ExitInitializationMode"
             }
@@ -1209,6 +1282,7 @@ impl Instance {
                 self.v.dirty = true;
                 self.v.tracker = Tracker::default();
                 self.v.guess = None;
+                self.v.stage_guess = None;
                 self.clear_wear();
             }
             _ => self.v.dirty = true,
@@ -1236,7 +1310,10 @@ impl Instance {
     ) -> Result<Status, Status> {
         let live = matches!(
             self.v.state,
-            State::InitializationMode | State::StepComplete
+            State::InitializationMode
+                | State::StepComplete
+                | State::EventMode
+                | State::ContinuousTimeMode
         );
         // the outputs are evaluated again only when an input or parameter was set since they were
         // made: a restored state's outputs belong to its inputs, even in an instance whose model
@@ -1443,6 +1520,12 @@ impl Instance {
     /// fmi2DoStep: outputs at t + h for the inputs held over the step; `distance` += speed · h.
     pub fn do_step(&mut self, t: f64, h: f64) -> Status {
         const F: &str = "fmi2DoStep";
+        if self.interface == Interface::ModelExchange {
+            return self.error(
+                F,
+                "this is a model-exchange instance: the importer's integrator advances it (fmi2SetTime, fmi2CompletedIntegratorStep)",
+            );
+        }
         if !self.allowed(F, allowed::STEP) {
             return Status::Error;
         }
@@ -1470,20 +1553,43 @@ impl Instance {
                 );
             }
         }
-        let mut status = self.outputs_status();
-        if self.v.dirty {
-            match self.evaluate(F) {
-                Ok(s) => status = s,
-                Err(s) => return s,
-            }
-        } else if let Err(s) = self.ensure_model(F) {
-            // a restored state's outputs stand (see `refresh`); the step needs the model's
-            // parameters (the wear scale, the profile update)
+        let status = match self.up_to_date(F) {
+            Ok(s) => s,
+            Err(s) => return s,
+        };
+        if let Err(s) = self.advance(F, t, h) {
             return s;
         }
-        // A step that would take an accumulated output out of its documented range is refused
-        // before anything changes: time, distance and the accumulated wear stay as they were.
-        let speed = self.v.reals[self.index.slot(INPUTS[0].vr)];
+        self.v.time = t + h;
+        self.v.step_start = self.v.time;
+        if self.profile_update_due() {
+            if let Err(s) = self.profile_update(F) {
+                return s;
+            }
+        }
+        status
+    }
+
+    /// The outputs evaluated at the current inputs if an input or parameter was set since they
+    /// were made, else the model built (a restored state's outputs stand: see `refresh`). The
+    /// status of the outputs.
+    fn up_to_date(&mut self, func: &str) -> Result<Status, Status> {
+        if self.v.dirty {
+            self.evaluate(func)
+        } else {
+            // the accumulation needs the model's parameters (the wear scale, the update policy)
+            self.ensure_model(func)?;
+            Ok(self.outputs_status())
+        }
+    }
+
+    /// Accumulate `h` s from time `t` at the current evaluation's wear rate and speed: the
+    /// distance and the wear (co-simulation: a communication step on held inputs; model
+    /// exchange: a completed integrator step, at its end point's inputs). A step that would take
+    /// an accumulated output out of its documented range is refused before anything changes:
+    /// time, distance and the accumulated wear stay as they were. Allocates nothing.
+    fn advance(&mut self, func: &str, t: f64, h: f64) -> Result<(), Status> {
+        let speed = self.v.reals[self.index.slot(VR_SPEED)];
         let distance = self.v.reals[self.index.slot(VR_DISTANCE)] + speed * h;
         let scale = self
             .evaluator
@@ -1514,25 +1620,16 @@ impl Instance {
         };
         if let Some(why) = refuse {
             self.v.state = State::Error;
-            return self.error(
-                F,
+            return Err(self.error(
+                func,
                 &format!(
                     "at t = {t} s: the step of {h} s is refused: {why}; nothing changed (time, distance and the accumulated wear are those before the call)"
                 ),
-            );
+            ));
         }
         self.v.reals[self.index.slot(VR_DISTANCE)] = distance;
-        self.v.time = t + h;
         self.accumulate_wear(speed, h);
-        if let Err(s) = self.check_output_ranges(F) {
-            return s;
-        }
-        if self.profile_update_due() {
-            if let Err(s) = self.profile_update(F) {
-                return s;
-            }
-        }
-        status
+        self.check_output_ranges(func)
     }
 
     /// FMI 3.0: the number of values the value references `vrs` of type `ty` hold (an array
@@ -1782,6 +1879,8 @@ impl Instance {
             State::StepComplete => 2,
             State::Terminated => 3,
             State::Error => 4,
+            State::EventMode => 5,
+            State::ContinuousTimeMode => 6,
         });
         let f = |b: &mut Vec<u8>, x: f64| b.extend_from_slice(&x.to_bits().to_le_bytes());
         let opt = |b: &mut Vec<u8>, x: Option<f64>| {
@@ -1791,28 +1890,12 @@ impl Instance {
         f(&mut b, s.time);
         f(&mut b, s.start_time);
         opt(&mut b, s.stop_time);
+        f(&mut b, s.step_start);
+        b.push(s.update_pending as u8);
         b.push(s.dirty as u8);
         b.extend_from_slice(&s.last_status.to_le_bytes());
-        b.push(s.guess.is_some() as u8);
-        let g = s.guess.unwrap_or_default();
-        for x in [
-            g.z,
-            g.roll,
-            g.omega,
-            g.creep_vertical[0],
-            g.creep_vertical[1],
-            g.z_input,
-            g.roll_input,
-            g.root_gain[0],
-            g.root_gain[1],
-            g.loads[0],
-            g.loads[1],
-            g.stiffness[0],
-            g.stiffness[1],
-            g.arms[0],
-            g.arms[1],
-        ] {
-            f(&mut b, x);
+        for g in [&s.guess, &s.stage_guess] {
+            write_guess(&mut b, g);
         }
         for side in s.tracker.slots {
             for x in side {
@@ -1860,8 +1943,26 @@ impl Instance {
         if let Some(t) = s.stop_time {
             finite(&"the stop time", t)?;
         }
+        in_range(&"the time the accumulation reached", s.step_start, -f64::MAX, s.time)?;
+        let cs_only = s.state == State::StepComplete;
+        let me_only = matches!(s.state, State::EventMode | State::ContinuousTimeMode);
+        match self.interface {
+            Interface::CoSimulation if me_only => {
+                return Err(format!(
+                    "the state was saved by a model-exchange instance (state {}): this instance is a co-simulation one",
+                    s.state.name()
+                ));
+            }
+            Interface::ModelExchange if cs_only => {
+                return Err(format!(
+                    "the state was saved by a co-simulation instance (state {}): this instance is a model-exchange one",
+                    s.state.name()
+                ));
+            }
+            _ => {}
+        }
         in_range(&"the last status", s.last_status as f64, 0.0, 65535.0)?;
-        if let Some(g) = &s.guess {
+        for g in s.guess.iter().chain(&s.stage_guess) {
             let all = [g.z, g.roll, g.omega, g.z_input, g.roll_input]
                 .into_iter()
                 .chain(g.creep_vertical)
@@ -1961,33 +2062,19 @@ impl Instance {
             2 => State::StepComplete,
             3 => State::Terminated,
             4 => State::Error,
+            5 => State::EventMode,
+            6 => State::ContinuousTimeMode,
             k => return Err(format!("invalid state code {k}")),
         };
         let time = r.f64()?;
         let start_time = r.f64()?;
         let stop_time = r.opt()?;
+        let step_start = r.f64()?;
+        let update_pending = r.u8()? != 0;
         let dirty = r.u8()? != 0;
         let last_status = r.u32()?;
-        let has_guess = r.u8()? != 0;
-        let (z, roll, omega) = (r.f64()?, r.f64()?, r.f64()?);
-        let creep_vertical = [r.f64()?, r.f64()?];
-        let (z_input, roll_input) = (r.f64()?, r.f64()?);
-        let root_gain = [r.f64()?, r.f64()?];
-        let loads = [r.f64()?, r.f64()?];
-        let stiffness = [r.f64()?, r.f64()?];
-        let arms = [r.f64()?, r.f64()?];
-        let guess = has_guess.then_some(Guess {
-            z,
-            roll,
-            omega,
-            creep_vertical,
-            z_input,
-            roll_input,
-            root_gain,
-            loads,
-            stiffness,
-            arms,
-        });
+        let guess = read_guess(&mut r)?;
+        let stage_guess = read_guess(&mut r)?;
         let mut tracker = Tracker::default();
         for side in tracker.slots.iter_mut() {
             for x in side.iter_mut() {
@@ -2001,12 +2088,15 @@ impl Instance {
             strings: vec![CString::default(); self.v.strings.len()],
             tracker,
             guess,
+            stage_guess,
             dirty,
             time,
             start_time,
             stop_time,
             last_status,
             wear: WearState::new(WEAR_POINTS),
+            step_start,
+            update_pending,
         };
         for (k, v) in self.vars.iter().enumerate() {
             match v.ty {
@@ -2164,6 +2254,55 @@ impl<'a> Reader<'a> {
 
 /// The warning of a quasi-static solve that did not converge: how far each wheel's vertical force
 /// is from its load (load modes), or that the free-rolling ω was not found.
+/// A warm start in a serialised state: a flag, then its fields (zeros when absent).
+fn write_guess(b: &mut Vec<u8>, g: &Option<Guess>) {
+    b.push(g.is_some() as u8);
+    let g = g.unwrap_or_default();
+    for x in [
+        g.z,
+        g.roll,
+        g.omega,
+        g.creep_vertical[0],
+        g.creep_vertical[1],
+        g.z_input,
+        g.roll_input,
+        g.root_gain[0],
+        g.root_gain[1],
+        g.loads[0],
+        g.loads[1],
+        g.stiffness[0],
+        g.stiffness[1],
+        g.arms[0],
+        g.arms[1],
+    ] {
+        b.extend_from_slice(&x.to_bits().to_le_bytes());
+    }
+}
+
+/// The warm start [`write_guess`] wrote.
+fn read_guess(r: &mut Reader) -> Result<Option<Guess>, String> {
+    let has = r.u8()? != 0;
+    let (z, roll, omega) = (r.f64()?, r.f64()?, r.f64()?);
+    let creep_vertical = [r.f64()?, r.f64()?];
+    let (z_input, roll_input) = (r.f64()?, r.f64()?);
+    let root_gain = [r.f64()?, r.f64()?];
+    let loads = [r.f64()?, r.f64()?];
+    let stiffness = [r.f64()?, r.f64()?];
+    let arms = [r.f64()?, r.f64()?];
+    Ok(has.then_some(Guess {
+        z,
+        roll,
+        omega,
+        creep_vertical,
+        z_input,
+        roll_input,
+        root_gain,
+        loads,
+        stiffness,
+        arms,
+    }))
+}
+
 fn not_converged_message(
     t: f64,
     st: &WrwState,

@@ -40,6 +40,8 @@ pub const FMI2_WARNING: FmiStatus = 1;
 pub const FMI2_DISCARD: FmiStatus = 2;
 /// fmi2Error.
 pub const FMI2_ERROR: FmiStatus = 3;
+/// fmi2ModelExchange.
+pub const FMI2_MODEL_EXCHANGE: FmiType = 0;
 /// fmi2CoSimulation.
 pub const FMI2_CO_SIMULATION: FmiType = 1;
 /// fmi2DoStepStatus.
@@ -76,4 +78,22 @@ pub struct CallbackFunctions {
     pub step_finished: StepFinished,
     /// Handed back to the logger.
     pub component_environment: ComponentEnvironment,
+}
+
+/// `fmi2EventInfo`.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, Default)]
+pub struct EventInfo2 {
+    /// newDiscreteStatesNeeded.
+    pub new_discrete_states_needed: Boolean,
+    /// terminateSimulation.
+    pub terminate_simulation: Boolean,
+    /// nominalsOfContinuousStatesChanged.
+    pub nominals_of_continuous_states_changed: Boolean,
+    /// valuesOfContinuousStatesChanged.
+    pub values_of_continuous_states_changed: Boolean,
+    /// nextEventTimeDefined.
+    pub next_event_time_defined: Boolean,
+    /// nextEventTime.
+    pub next_event_time: Real,
 }

@@ -353,6 +353,8 @@ pub const SIDES: [&str; 2] = ["left", "right"];
 
 /// Value reference of `distance`.
 pub const VR_DISTANCE: u32 = 200;
+/// Value reference of the input `speed` (the distance and the wear accumulate with it).
+pub const VR_SPEED: u32 = 100;
 /// Value reference of the constant `creepRegularisationSpeed`.
 pub const VR_REG_SPEED: u32 = 40;
 /// Value references of `left.patches`, `right.patches`.

@@ -20,16 +20,27 @@ use crate::fmi::variables::{
     Causality, Start, Var, VarType, WEAR_POINTS, grid_point_text, variables,
 };
 
-/// The CoSimulation capabilities of the FMI 3.0 description: (attribute, value). Each `true`
-/// is a promise that a test exercises (`tests/fmi_capabilities.rs`).
-pub const CAPABILITIES: &[(&str, &str)] = &[
+/// The capabilities both interfaces of the FMI 3.0 description share: (attribute, value). Each
+/// `true` is a promise that a test exercises (`tests/fmi_capabilities.rs`, `tests/fmi_me.rs`).
+pub const COMMON_CAPABILITIES: &[(&str, &str)] = &[
     ("needsExecutionTool", "false"),
     ("canBeInstantiatedOnlyOncePerProcess", "false"),
     ("canGetAndSetFMUState", "true"),
     ("canSerializeFMUState", "true"),
-    ("providesDirectionalDerivatives", "false"),
+    ("providesDirectionalDerivatives", "true"),
     ("providesAdjointDerivatives", "false"),
     ("providesPerElementDependencies", "false"),
+];
+
+/// The ModelExchange capabilities beyond [`COMMON_CAPABILITIES`]: the wear accumulates in
+/// fmi3CompletedIntegratorStep.
+pub const ME_CAPABILITIES: &[(&str, &str)] = &[
+    ("needsCompletedIntegratorStep", "true"),
+    ("providesEvaluateDiscreteStates", "false"),
+];
+
+/// The CoSimulation capabilities beyond [`COMMON_CAPABILITIES`].
+pub const CAPABILITIES: &[(&str, &str)] = &[
     ("canHandleVariableCommunicationStepSize", "true"),
     ("maxOutputDerivativeOrder", "0"),
     ("providesIntermediateUpdate", "false"),
@@ -142,13 +153,22 @@ fn description_text(token: &str) -> String {
         env!("CARGO_PKG_VERSION"),
         env!("CARGO_PKG_VERSION"),
     );
-    let mut caps = String::new();
-    for (name, val) in CAPABILITIES {
-        let _ = write!(caps, " {name}=\"{val}\"");
-    }
+    let caps = |own: &[(&str, &str)]| {
+        let mut c = String::new();
+        for (name, val) in COMMON_CAPABILITIES.iter().chain(own) {
+            let _ = write!(c, " {name}=\"{val}\"");
+        }
+        c
+    };
     let _ = writeln!(
         x,
-        "  <CoSimulation modelIdentifier=\"{MODEL_IDENTIFIER}\"{caps}/>"
+        "  <ModelExchange modelIdentifier=\"{MODEL_IDENTIFIER}\"{}/>",
+        caps(ME_CAPABILITIES)
+    );
+    let _ = writeln!(
+        x,
+        "  <CoSimulation modelIdentifier=\"{MODEL_IDENTIFIER}\"{}/>",
+        caps(CAPABILITIES)
     );
     x.push_str("  <UnitDefinitions>\n");
     // FMI 2.0's units and the independent variable's second

@@ -7,8 +7,11 @@
 //! [`WEAR_POINTS`](crate::fmi::variables::WEAR_POINTS) values), the instantiation token, a NULL `resourcePath` (no resource folder),
 //! a NULL `instanceEnvironment` (handed back as it is) and a NULL `logMessage` (errors and
 //! warnings then go to stderr, debug messages nowhere). Model exchange, scheduled execution,
-//! event mode, clocks, configuration mode, derivatives and dependencies are not supported:
-//! those functions log and return fmi3Error (the instantiation functions return NULL).
+//! model exchange runs on the same instance (`fmi3InstantiateModelExchange`; no continuous
+//! states, profile updates as events), and the directional derivatives are the instance's.
+//! Scheduled execution, event mode in co-simulation, clocks, configuration mode, adjoint
+//! derivatives and dependencies are not supported: those functions log and return fmi3Error (the
+//! instantiation function returns NULL).
 //!
 //! Each function checks its pointers and runs inside `std::panic::catch_unwind`: no panic
 //! crosses the C boundary (a caught panic is logged and puts the instance into the Error state).
@@ -23,7 +26,7 @@ use std::ptr;
 use super::types::*;
 use crate::fmi::export::{panic_text, slice, slice_mut, text};
 use crate::fmi::fmu_state;
-use crate::fmi::instance::{Api, Fmi3Type, Instance, LogFn, Status, allowed};
+use crate::fmi::instance::{Api, Fmi3Type, Instance, Interface, LogFn, Status, allowed};
 use crate::handle;
 
 /// The registry tag of FMI 3.0 instances (crate::handle).
@@ -136,27 +139,83 @@ pub unsafe extern "C" fn fmi3SetDebugLogging(
     }
 }
 
-/// Not supported (the FMU is co-simulation only): logs and returns NULL.
+/// Create a model-exchange instance (the same instance and checks as
+/// [`fmi3InstantiateCoSimulation`]).
 ///
 /// # Safety
-/// The strings are NULL or NUL-terminated; `log_message` NULL or valid.
+/// The strings are NULL or NUL-terminated; `log_message` is NULL or valid, and it and `env` stay
+/// valid for the instance's life.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3InstantiateModelExchange(
     instance_name: String3,
-    _token: String3,
-    _resource_path: String3,
+    token: String3,
+    resource_path: String3,
     _visible: Boolean3,
-    _logging_on: Boolean3,
+    logging_on: Boolean3,
     env: InstanceEnvironment,
     log_message: LogMessageCallback,
 ) -> Instance3 {
     // SAFETY: the caller's contract.
-    let name = unsafe { text(instance_name) }.unwrap_or_else(|| "(NULL)".into());
-    let log = logger(&name, env, log_message);
-    refuse(
-        &log,
-        "fmi3InstantiateModelExchange: this FMU supports co-simulation only (the model description has no <ModelExchange>)",
-    )
+    unsafe {
+        instantiate(
+            "fmi3InstantiateModelExchange",
+            Interface::ModelExchange,
+            instance_name,
+            token,
+            resource_path,
+            logging_on,
+            env,
+            log_message,
+        )
+    }
+}
+
+/// An instance for `interface` (the common part of the two instantiation functions).
+///
+/// # Safety
+/// As [`fmi3InstantiateCoSimulation`].
+#[allow(clippy::too_many_arguments)]
+unsafe fn instantiate(
+    func: &'static str,
+    interface: Interface,
+    instance_name: String3,
+    token: String3,
+    resource_path: String3,
+    logging_on: Boolean3,
+    env: InstanceEnvironment,
+    log_message: LogMessageCallback,
+) -> Instance3 {
+    let r = catch_unwind(AssertUnwindSafe(|| {
+        // SAFETY: the caller's contract.
+        let name = unsafe { text(instance_name) };
+        let shown = name.clone().unwrap_or_else(|| "(NULL)".to_string());
+        let log = logger(&shown, env, log_message);
+        if name.is_none() {
+            return refuse(&log, &format!("{func}: instanceName is NULL"));
+        }
+        // SAFETY: the caller's contract.
+        let Some(token) = (unsafe { text(token) }) else {
+            return refuse(&log, &format!("{func}: instantiationToken is NULL"));
+        };
+        // SAFETY: the caller's contract.
+        let resources = unsafe { text(resource_path) }
+            .filter(|p| !p.is_empty())
+            .map(PathBuf::from);
+        match Instance::with_api(Api::Fmi3, &shown, &token, resources, log, logging_on) {
+            Ok(mut inst) => {
+                inst.set_interface(interface);
+                handle::new(TAG, inst) as Instance3
+            }
+            Err((log, msg)) => refuse(&log, &msg.replacen("fmi3InstantiateCoSimulation", func, 1)),
+        }
+    }));
+    r.unwrap_or_else(|p| {
+        eprintln!(
+            "WheelRailWear: {func}: internal error (panic): {}",
+            panic_text(p.as_ref())
+        );
+        ptr::null_mut()
+    })
 }
 
 /// Not supported (the FMU is co-simulation only): logs and returns NULL.
@@ -212,42 +271,29 @@ pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
     _intermediate_update: IntermediateUpdateCallback,
 ) -> Instance3 {
     const F: &str = "fmi3InstantiateCoSimulation";
-    let r = catch_unwind(AssertUnwindSafe(|| {
+    if event_mode_used {
         // SAFETY: the caller's contract.
-        let name = unsafe { text(instance_name) };
-        let shown = name.clone().unwrap_or_else(|| "(NULL)".to_string());
-        let log = logger(&shown, env, log_message);
-        if name.is_none() {
-            return refuse(&log, &format!("{F}: instanceName is NULL"));
-        }
-        // SAFETY: the caller's contract.
-        let Some(token) = (unsafe { text(token) }) else {
-            return refuse(&log, &format!("{F}: instantiationToken is NULL"));
-        };
-        if event_mode_used {
-            return refuse(
-                &log,
-                &format!(
-                    "{F}: eventModeUsed = true, but this FMU has no event mode (hasEventMode = false)"
-                ),
-            );
-        }
-        // SAFETY: the caller's contract.
-        let resources = unsafe { text(resource_path) }
-            .filter(|p| !p.is_empty())
-            .map(PathBuf::from);
-        match Instance::with_api(Api::Fmi3, &shown, &token, resources, log, logging_on) {
-            Ok(inst) => handle::new(TAG, inst) as Instance3,
-            Err((log, msg)) => refuse(&log, &msg),
-        }
-    }));
-    r.unwrap_or_else(|p| {
-        eprintln!(
-            "WheelRailWear: {F}: internal error (panic): {}",
-            panic_text(p.as_ref())
+        let name = unsafe { text(instance_name) }.unwrap_or_else(|| "(NULL)".into());
+        return refuse(
+            &logger(&name, env, log_message),
+            &format!(
+                "{F}: eventModeUsed = true, but this FMU has no event mode in co-simulation (hasEventMode = false)"
+            ),
         );
-        ptr::null_mut()
-    })
+    }
+    // SAFETY: the caller's contract.
+    unsafe {
+        instantiate(
+            F,
+            Interface::CoSimulation,
+            instance_name,
+            token,
+            resource_path,
+            logging_on,
+            env,
+            log_message,
+        )
+    }
 }
 
 /// Free an instance (NULL is ignored).
@@ -857,29 +903,52 @@ pub unsafe extern "C" fn fmi3DeserializeFMUState(
     }
 }
 
-/// Not provided (providesDirectionalDerivatives = false): fmi3Error.
+/// The directional derivative of the scalar outputs `unknowns` with respect to the inputs
+/// `knowns` along `seed` (the instance's central difference: docs/fmu.md, "Directional
+/// derivatives"). Every known and unknown is a scalar, so `nSeed` = `nKnowns` and
+/// `nSensitivity` = `nUnknowns`.
 ///
 /// # Safety
-/// `c` as in [`fmi3FreeInstance`].
+/// `c` as in [`fmi3FreeInstance`]; the arrays hold their counts of values (or are NULL when the
+/// count is 0).
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
     c: Instance3,
-    _unknowns: *const ValueReference3,
-    _n_unknowns: usize,
-    _knowns: *const ValueReference3,
-    _n_knowns: usize,
-    _seed: *const Float64,
-    _n_seed: usize,
-    _sensitivity: *mut Float64,
-    _n_sensitivity: usize,
+    unknowns: *const ValueReference3,
+    n_unknowns: usize,
+    knowns: *const ValueReference3,
+    n_knowns: usize,
+    seed: *const Float64,
+    n_seed: usize,
+    sensitivity: *mut Float64,
+    n_sensitivity: usize,
 ) -> Status3 {
+    const F: &str = "fmi3GetDirectionalDerivative";
     // SAFETY: the caller's contract.
     unsafe {
-        unsupported(
-            c,
-            "fmi3GetDirectionalDerivative",
-            "providesDirectionalDerivatives = false",
-        )
+        call(c, F, |inst| {
+            if n_seed != n_knowns || n_sensitivity != n_unknowns {
+                return inst.error(
+                    F,
+                    &format!(
+                        "nSeed = {n_seed} for nKnowns = {n_knowns}, nSensitivity = {n_sensitivity} for nUnknowns = {n_unknowns}: the knowns (inputs) and unknowns (outputs) are scalars"
+                    ),
+                );
+            }
+            let Some(u) = slice(unknowns, n_unknowns) else {
+                return null_arg(inst, F, "unknowns");
+            };
+            let Some(k) = slice(knowns, n_knowns) else {
+                return null_arg(inst, F, "knowns");
+            };
+            let Some(sd) = slice(seed, n_seed) else {
+                return null_arg(inst, F, "seed");
+            };
+            let Some(out) = slice_mut(sensitivity, n_sensitivity) else {
+                return null_arg(inst, F, "sensitivity");
+            };
+            inst.directional_derivative(F, u, k, sd, out)
+        })
     }
 }
 
@@ -927,8 +996,6 @@ macro_rules! unsupported_fns {
 }
 
 unsupported_fns! {
-    /// No event mode (hasEventMode = false): fmi3Error.
-    fmi3EnterEventMode => "this FMU has no event mode (hasEventMode = false)";
     /// No event mode, so no step mode to return to from it: fmi3Error (after
     /// fmi3ExitInitializationMode the instance is in Step Mode already).
     fmi3EnterStepMode => "this FMU has no event mode (hasEventMode = false): after fmi3ExitInitializationMode it is in Step Mode";
@@ -938,32 +1005,181 @@ unsupported_fns! {
     fmi3ExitConfigurationMode => "this FMU has no structural parameters (no Configuration Mode)";
     /// No discrete states to evaluate (providesEvaluateDiscreteStates = false): fmi3Error.
     fmi3EvaluateDiscreteStates => "providesEvaluateDiscreteStates = false";
-    /// Model exchange only: fmi3Error.
-    fmi3EnterContinuousTimeMode => "model exchange is not supported (co-simulation only)";
 }
 
-/// No event mode: fmi3Error.
+/// Model exchange: enter event mode (the wear accumulated up to the event). A co-simulation
+/// instance has no event mode (hasEventMode = false): fmi3Error.
 ///
 /// # Safety
 /// `c` as in [`fmi3FreeInstance`].
 #[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3EnterEventMode(c: Instance3) -> Status3 {
+    // SAFETY: the caller's contract.
+    unsafe { call(c, "fmi3EnterEventMode", |i| i.enter_event_mode()) }
+}
+
+/// Model exchange: leave event mode for the integration.
+///
+/// # Safety
+/// `c` as in [`fmi3FreeInstance`].
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3EnterContinuousTimeMode(c: Instance3) -> Status3 {
+    // SAFETY: the caller's contract.
+    unsafe {
+        call(c, "fmi3EnterContinuousTimeMode", |i| {
+            i.enter_continuous_time_mode()
+        })
+    }
+}
+
+/// Model exchange: the event's update (a due profile update is made here). Every out-argument
+/// may be NULL (then it is not written).
+///
+/// # Safety
+/// `c` as in [`fmi3FreeInstance`]; each pointer NULL or writable.
+#[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3UpdateDiscreteStates(
     c: Instance3,
-    _discrete_states_need_update: *mut Boolean3,
-    _terminate_simulation: *mut Boolean3,
-    _nominals_changed: *mut Boolean3,
-    _values_changed: *mut Boolean3,
-    _next_event_time_defined: *mut Boolean3,
-    _next_event_time: *mut Float64,
+    discrete_states_need_update: *mut Boolean3,
+    terminate_simulation: *mut Boolean3,
+    nominals_changed: *mut Boolean3,
+    values_changed: *mut Boolean3,
+    next_event_time_defined: *mut Boolean3,
+    next_event_time: *mut Float64,
 ) -> Status3 {
     // SAFETY: the caller's contract.
     unsafe {
-        unsupported(
-            c,
-            "fmi3UpdateDiscreteStates",
-            "this FMU has no event mode (hasEventMode = false)",
-        )
+        call(c, "fmi3UpdateDiscreteStates", |inst| {
+            match inst.new_discrete_states() {
+                Ok(e) => {
+                    let put = |p: *mut Boolean3, v: bool| {
+                        if !p.is_null() {
+                            *p = v;
+                        }
+                    };
+                    put(discrete_states_need_update, e.new_discrete_states_needed);
+                    put(terminate_simulation, e.terminate_simulation);
+                    put(nominals_changed, e.nominals_changed);
+                    put(values_changed, e.values_changed);
+                    put(next_event_time_defined, e.next_event_time.is_some());
+                    if !next_event_time.is_null() {
+                        *next_event_time = e.next_event_time.unwrap_or(0.0);
+                    }
+                    Status::Ok
+                }
+                Err(s) => s,
+            }
+        })
     }
+}
+
+/// Model exchange: an accepted integrator step (the wear and distance accumulate);
+/// `*enter_event_mode` asks for an event when a profile update is due.
+///
+/// # Safety
+/// `c` as in [`fmi3FreeInstance`]; the two flags point to writable fmi3Booleans.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
+    c: Instance3,
+    _no_set_fmu_state_prior: Boolean3,
+    enter_event_mode: *mut Boolean3,
+    terminate: *mut Boolean3,
+) -> Status3 {
+    const F: &str = "fmi3CompletedIntegratorStep";
+    // SAFETY: the caller's contract.
+    unsafe {
+        call(c, F, |inst| {
+            if enter_event_mode.is_null() {
+                return null_arg(inst, F, "enterEventMode");
+            }
+            if terminate.is_null() {
+                return null_arg(inst, F, "terminateSimulation");
+            }
+            match inst.completed_integrator_step() {
+                Ok((s, event)) => {
+                    *enter_event_mode = event;
+                    *terminate = false;
+                    s
+                }
+                Err(s) => s,
+            }
+        })
+    }
+}
+
+/// Model exchange: the time of the next evaluations.
+///
+/// # Safety
+/// `c` as in [`fmi3FreeInstance`].
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi3SetTime(c: Instance3, time: Float64) -> Status3 {
+    // SAFETY: the caller's contract.
+    unsafe { call(c, "fmi3SetTime", |i| i.set_time(time)) }
+}
+
+macro_rules! no_states {
+    ($($(#[$doc:meta])* $name:ident($ptr:ty), $mask:expr, $what:literal;)*) => {
+        $(
+            $(#[$doc])*
+            ///
+            /// # Safety
+            /// `c` as in [`fmi3FreeInstance`]; the array is never read (its length must be 0).
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn $name(c: Instance3, _values: $ptr, n: usize) -> Status3 {
+                const F: &str = stringify!($name);
+                // SAFETY: the caller's contract.
+                unsafe { call(c, F, |inst| inst.no_continuous_states(F, $mask, n, $what)) }
+            }
+        )*
+    };
+}
+
+const ME_GET: u8 =
+    allowed::INIT | allowed::EVENT | allowed::CONT | allowed::TERMINATED | allowed::ERROR;
+
+no_states! {
+    /// Model exchange: no continuous states (nx = 0).
+    fmi3SetContinuousStates(*const Float64), allowed::CONT, "nContinuousStates";
+    /// Model exchange: no continuous states (nx = 0).
+    fmi3GetContinuousStates(*mut Float64), ME_GET, "nContinuousStates";
+    /// Model exchange: no continuous states (nx = 0), so no derivatives.
+    fmi3GetContinuousStateDerivatives(*mut Float64), ME_GET, "nContinuousStates";
+    /// Model exchange: no event indicators (nz = 0).
+    fmi3GetEventIndicators(*mut Float64), ME_GET, "nEventIndicators";
+    /// Model exchange: no continuous states (nx = 0).
+    fmi3GetNominalsOfContinuousStates(*mut Float64), ME_GET | allowed::INSTANTIATED, "nContinuousStates";
+}
+
+macro_rules! counts {
+    ($($(#[$doc:meta])* $name:ident;)*) => {
+        $(
+            $(#[$doc])*
+            ///
+            /// # Safety
+            /// `c` as in [`fmi3FreeInstance`]; `n` NULL or writable.
+            #[unsafe(no_mangle)]
+            pub unsafe extern "C" fn $name(c: Instance3, n: *mut usize) -> Status3 {
+                const F: &str = stringify!($name);
+                // SAFETY: the caller's contract.
+                unsafe {
+                    call(c, F, |inst| {
+                        if n.is_null() {
+                            return null_arg(inst, F, "n");
+                        }
+                        *n = 0;
+                        Status::Ok
+                    })
+                }
+            }
+        )*
+    };
+}
+
+counts! {
+    /// 0: the contact forces are algebraic in the inputs (no continuous states).
+    fmi3GetNumberOfContinuousStates;
+    /// 0: no event indicators (profile updates are step events).
+    fmi3GetNumberOfEventIndicators;
 }
 
 macro_rules! no_clocks {
@@ -1002,46 +1218,6 @@ no_clocks! {
     fmi3SetShiftFraction(_vr: *const ValueReference3, _n: usize, _counters: *const u64, _resolutions: *const u64);
     /// Scheduled execution is not supported: fmi3Error.
     fmi3ActivateModelPartition(_clock: ValueReference3, _activation_time: Float64);
-}
-
-macro_rules! no_model_exchange {
-    ($($(#[$doc:meta])* $name:ident($($arg:ident: $t:ty),*);)*) => {
-        $(
-            $(#[$doc])*
-            ///
-            /// # Safety
-            /// `c` as in [`fmi3FreeInstance`].
-            #[unsafe(no_mangle)]
-            pub unsafe extern "C" fn $name(c: Instance3, $($arg: $t),*) -> Status3 {
-                $(let _ = $arg;)*
-                // SAFETY: the caller's contract.
-                unsafe {
-                    unsupported(c, stringify!($name), "model exchange is not supported (co-simulation only)")
-                }
-            }
-        )*
-    };
-}
-
-no_model_exchange! {
-    /// Model exchange only: fmi3Error.
-    fmi3CompletedIntegratorStep(_no_set_prior: Boolean3, _enter_event_mode: *mut Boolean3, _terminate: *mut Boolean3);
-    /// Model exchange only: fmi3Error.
-    fmi3SetTime(_time: Float64);
-    /// Model exchange only: fmi3Error.
-    fmi3SetContinuousStates(_x: *const Float64, _n: usize);
-    /// Model exchange only: fmi3Error.
-    fmi3GetContinuousStateDerivatives(_dx: *mut Float64, _n: usize);
-    /// Model exchange only: fmi3Error.
-    fmi3GetEventIndicators(_z: *mut Float64, _n: usize);
-    /// Model exchange only: fmi3Error.
-    fmi3GetContinuousStates(_x: *mut Float64, _n: usize);
-    /// Model exchange only: fmi3Error.
-    fmi3GetNominalsOfContinuousStates(_nominals: *mut Float64, _n: usize);
-    /// Model exchange only: fmi3Error.
-    fmi3GetNumberOfEventIndicators(_n: *mut usize);
-    /// Model exchange only: fmi3Error.
-    fmi3GetNumberOfContinuousStates(_n: *mut usize);
 }
 
 /// Not supported (maxOutputDerivativeOrder = 0): fmi3Error.

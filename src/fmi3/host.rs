@@ -64,6 +64,49 @@ impl<'a> Fmu3<'a> {
         }
     }
 
+    /// fmi3InstantiateModelExchange with a logger that appends to `log`.
+    pub fn new_me(name: &str, log: &'a Log) -> Fmu3<'a> {
+        let n = CString::new(name).unwrap_or_default();
+        let t = CString::new(instantiation_token()).unwrap_or_default();
+        // SAFETY: as in `new`.
+        let c = unsafe {
+            fmi3InstantiateModelExchange(
+                n.as_ptr(),
+                t.as_ptr(),
+                ptr::null(),
+                false,
+                false,
+                log as *const Log as *mut c_void,
+                Some(log_message),
+            )
+        };
+        Fmu3 {
+            c,
+            _log: std::marker::PhantomData,
+        }
+    }
+
+    /// fmi3GetDirectionalDerivative of the scalar `unknowns` with respect to `knowns` along
+    /// `seed`.
+    pub fn derivative(&self, unknowns: &[u32], knowns: &[u32], seed: &[f64]) -> (i32, Vec<f64>) {
+        let mut out = vec![0.0; unknowns.len()];
+        // SAFETY: as in set_f64; the arrays hold their lengths.
+        let s = unsafe {
+            fmi3GetDirectionalDerivative(
+                self.c,
+                unknowns.as_ptr(),
+                unknowns.len(),
+                knowns.as_ptr(),
+                knowns.len(),
+                seed.as_ptr(),
+                seed.len(),
+                out.as_mut_ptr(),
+                out.len(),
+            )
+        };
+        (s, out)
+    }
+
     /// Whether instantiation returned NULL.
     pub fn is_null(&self) -> bool {
         self.c.is_null()
