@@ -67,13 +67,16 @@ impl Instance {
         self.allowed(func, mask)
     }
 
-    /// fmi2SetTime: the time of the next evaluations (not before the last completed step).
+    /// fmi2SetTime: the time of the next evaluations (not before the last completed step, to a
+    /// round-off of 1e-9 relative).
     pub fn set_time(&mut self, t: f64) -> Status {
         const F: &str = "fmi2SetTime";
         if !self.model_exchange(F, allowed::EVENT | allowed::CONT) {
             return Status::Error;
         }
-        if !(t.is_finite() && t >= self.v.step_start) {
+        // an importer's sum of steps may fall short of its last completed time by round-off
+        let tol = 1e-9 * self.v.step_start.abs().max(1.0);
+        if !(t.is_finite() && t >= self.v.step_start - tol) {
             return self.error(
                 F,
                 &format!(
@@ -83,7 +86,7 @@ impl Instance {
             );
         }
         // the outputs do not depend on time itself: nothing to evaluate again
-        self.v.time = t;
+        self.v.time = t.max(self.v.step_start);
         Status::Ok
     }
 
