@@ -17,6 +17,12 @@ fmi2SerializeFMUstate fmi2DeSerializeFMUstate fmi2GetDirectionalDerivative
 fmi2SetRealInputDerivatives fmi2GetRealOutputDerivatives fmi2DoStep fmi2CancelStep fmi2GetStatus
 fmi2GetRealStatus fmi2GetIntegerStatus fmi2GetBooleanStatus fmi2GetStringStatus
 """.split())
+#: The model-exchange functions (FMI 2.0 §3.2.4).
+FMI2_ME = sorted("""
+fmi2EnterEventMode fmi2NewDiscreteStates fmi2EnterContinuousTimeMode fmi2CompletedIntegratorStep
+fmi2SetTime fmi2SetContinuousStates fmi2GetDerivatives fmi2GetEventIndicators fmi2GetContinuousStates
+fmi2GetNominalsOfContinuousStates
+""".split())
 
 ALLOWED_LIBS = {"libc.so.6", "libm.so.6", "libgcc_s.so.1", "libpthread.so.0", "libdl.so.2",
                 "librt.so.1"}
@@ -69,10 +75,10 @@ def test_binary_needs_only_the_c_runtime(unzipped):
     assert "not found" not in ldd, ldd
 
 
-def test_exports_every_fmi2_cs_function_and_no_other_fmi2_symbol(unzipped):
+def test_exports_every_fmi2_function_and_no_other_fmi2_symbol(unzipped):
     so = unzipped / "binaries" / "linux64" / "WheelRailWear.so"
     syms = subprocess.run(["nm", "-D", "--defined-only", str(so)], check=True,
                           capture_output=True, text=True).stdout
     names = sorted({line.split()[-1] for line in syms.splitlines()
                     if line.split()[-1].startswith("fmi2")})
-    assert names == FMI2_CS
+    assert names == sorted(FMI2_CS + FMI2_ME)
