@@ -22,8 +22,10 @@
  * The version of this C API's binary interface (the structs' layouts and the functions'
  * signatures in this header): raised whenever a change would break a caller compiled against an
  * older header. Compare it with [`wrw_abi_version`] at run time.
+ * 2: the wear accumulation (`WrwConfig`'s wear_scale … wear_smoothing, `WrwWearTotals`) and
+ * `load_tolerance`.
  */
-#define WRW_ABI_VERSION 1
+#define WRW_ABI_VERSION 2
 
 /**
  * Status bit: an input was clamped (a negative wheel load taken as 0).
@@ -186,6 +188,21 @@
 #define WRW_USFD_AS_PUBLISHED 2
 
 /**
+ * `profile_update`: never (the default).
+ */
+#define WRW_PROFILE_UPDATE_NONE 1
+
+/**
+ * `profile_update`: after every `profile_update_distance` rolled.
+ */
+#define WRW_PROFILE_UPDATE_DISTANCE 2
+
+/**
+ * `profile_update`: when the depth added since the last update reaches `profile_update_depth`.
+ */
+#define WRW_PROFILE_UPDATE_DEPTH 3
+
+/**
  * A model: opaque to C. Its pointer is a live handle (crate::handle): looked up before use, held
  * by one call at a time (a concurrent call on one model fails with a message).
  */
@@ -325,6 +342,30 @@ typedef struct WrwConfig {
    * `WRW_TANGENTIAL_*`.
    */
   int32_t tangential_model;
+  /**
+   * Factor on the wear increments of [`wrw_model_wear_step`] (1 = physical).
+   */
+  double wear_scale;
+  /**
+   * `WRW_PROFILE_UPDATE_*`: when [`wrw_model_wear_step`] reports a profile update due.
+   */
+  int32_t profile_update;
+  /**
+   * Distance rolled between profile updates (m), with `WRW_PROFILE_UPDATE_DISTANCE`.
+   */
+  double profile_update_distance;
+  /**
+   * Depth added since the last update that calls for one (m), with `WRW_PROFILE_UPDATE_DEPTH`.
+   */
+  double profile_update_depth;
+  /**
+   * σ of the Gaussian smoothing of the depth at a profile update (m).
+   */
+  double wear_smoothing;
+  /**
+   * Relative tolerance of the prescribed-load solves.
+   */
+  double load_tolerance;
 } WrwConfig;
 
 /**
@@ -576,6 +617,32 @@ typedef struct WrwResult {
   uint32_t status;
 } WrwResult;
 
+/**
+ * The accumulated wear of a model ([`wrw_model_wear_totals`]); index 0 is the left wheel.
+ */
+typedef struct WrwWearTotals {
+  /**
+   * Distance rolled (m): the sum of |speed|·h over the steps.
+   */
+  double rolled;
+  /**
+   * Profile updates made.
+   */
+  uint32_t updates;
+  /**
+   * Largest accumulated depth (m).
+   */
+  double max_depth[2];
+  /**
+   * Worn cross-section ∫ δ ds (m²).
+   */
+  double worn_area[2];
+  /**
+   * Worn mass of the wheel ρ ∫ δ 2π r ds (kg).
+   */
+  double worn_mass[2];
+} WrwWearTotals;
+
 #ifdef __cplusplus
 extern "C" {
 #endif // __cplusplus
@@ -633,6 +700,56 @@ struct WrwModel *wrw_model_new(const struct WrwConfig *cfg);
  * `state` and `out` are NULL or valid.
  */
 int32_t wrw_model_evaluate(struct WrwModel *m, const struct WrwState *state, struct WrwResult *out);
+
+/**
+ * Accumulate a step of `h` s at `speed` (m/s) with the last successful evaluation's depth per
+ * revolution and ω: the depth grows by it × |ω|·h/2π × `wear_scale` at each grid point, the
+ * distance rolled by |speed|·h. Returns 1 when a profile update is now due by the
+ * configuration's `profile_update` policy ([`wrw_model_profile_update`] makes it), 0 when not,
+ * −1 on failure (no successful evaluation yet, `h` negative or not finite, `speed` not finite).
+ *
+ * # Safety
+ * `m` is any pointer (looked up among the live models before use).
+ */
+int32_t wrw_model_wear_step(struct WrwModel *m, double h, double speed);
+
+/**
+ * The accumulated wear depth (m, normal to the profile) at each point of wheel `side`'s wear
+ * grid. Written and returned as [`wrw_model_wear_grid`].
+ *
+ * # Safety
+ * As [`wrw_model_wear_grid`].
+ */
+int32_t wrw_model_wear_depth(const struct WrwModel *m, int32_t side, double *out, size_t n);
+
+/**
+ * The accumulated wear's totals into `out`: distance rolled, updates, and per wheel the largest
+ * depth, the worn area and mass (with the configuration's density). Returns 0, or −1.
+ *
+ * # Safety
+ * `m` as in [`wrw_model_wear_step`]; `out` is NULL or writable.
+ */
+int32_t wrw_model_wear_totals(const struct WrwModel *m, struct WrwWearTotals *out);
+
+/**
+ * Put the model on the worn wheels now: each unworn wheel less the total accumulated depth,
+ * smoothed by `wear_smoothing`, along the normal (as the FMU's profile update; the wear grid
+ * stays on the unworn wheels). The next evaluation runs on them. Returns 0, or −1 (the worn
+ * wheel does not fit the track: the model is unchanged).
+ *
+ * # Safety
+ * `m` as in [`wrw_model_wear_step`].
+ */
+int32_t wrw_model_profile_update(struct WrwModel *m);
+
+/**
+ * No wear: the accumulated depth, distance and updates cleared, the model back on the unworn
+ * wheels. Returns 0, or −1.
+ *
+ * # Safety
+ * `m` as in [`wrw_model_wear_step`].
+ */
+int32_t wrw_model_wear_reset(struct WrwModel *m);
 
 /**
  * The wear grid of wheel `side` (0 left, 1 right): the lateral profile coordinate y_p (m) of

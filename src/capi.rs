@@ -24,8 +24,13 @@
 //! Wear: each evaluation also computes each wheel's wear depth per wheel revolution on a fixed
 //! grid of points uniform in arc length along the wheel profile ([`wrw_model_wear_grid`],
 //! [`wrw_model_wear_per_revolution`]) and the longitudinal rigid slip on the contact trace on the
-//! same grid ([`wrw_model_rigid_slip_trace`]); accumulating it over time (depth per revolution ×
-//! revolutions turned) is the caller's (the FMU does it, see docs/fmu.md).
+//! same grid ([`wrw_model_rigid_slip_trace`]). The model accumulates it as the FMU does
+//! ([`crate::wear::accumulate`]: one implementation): [`wrw_model_wear_step`] adds the last
+//! evaluation's depth per revolution × the revolutions of a step (and says when a profile update
+//! is due by the configuration's `profile_update` policy), [`wrw_model_wear_depth`] and
+//! [`wrw_model_wear_totals`] read the accumulated depth, [`wrw_model_profile_update`] puts the
+//! model on the worn wheels (the unworn ones less the smoothed total depth), and
+//! [`wrw_model_wear_reset`] goes back to the unworn wheels with no wear.
 
 use std::cell::RefCell;
 use std::ffi::{CStr, CString, c_char, c_void};
@@ -34,16 +39,20 @@ use std::path::Path;
 use std::ptr;
 
 use crate::fmi::config::{
-    self, CONTACT_MODELS, Evaluator, NORMAL_MODES, OMEGA_MODES, Parameters, RIGID_SLIPS,
-    TANGENTIAL_MODELS, TRACTION_BOUNDS, USFD_POLICIES, WEAR_DISTANCES, WEAR_LAWS, WEAR_SLIPS,
+    self, CONTACT_MODELS, Evaluator, NORMAL_MODES, OMEGA_MODES, PROFILE_UPDATES, Parameters,
+    RIGID_SLIPS, TANGENTIAL_MODELS, TRACTION_BOUNDS, USFD_POLICIES, WEAR_DISTANCES, WEAR_LAWS,
+    WEAR_SLIPS,
 };
 pub use crate::fmi::si::{WrwPatch, WrwRail, WrwResult, WrwState, WrwWheel};
 use crate::handle::{self, Guard, panic_text};
+use crate::wear::{WearGeometry, WearState};
 
 /// The version of this C API's binary interface (the structs' layouts and the functions'
 /// signatures in this header): raised whenever a change would break a caller compiled against an
 /// older header. Compare it with [`wrw_abi_version`] at run time.
-pub const WRW_ABI_VERSION: u32 = 1;
+/// 2: the wear accumulation (`WrwConfig`'s wear_scale … wear_smoothing, `WrwWearTotals`) and
+/// `load_tolerance`.
+pub const WRW_ABI_VERSION: u32 = 2;
 
 /// The ABI version of the loaded library ([`WRW_ABI_VERSION`] of the header it was built with).
 #[unsafe(no_mangle)]
@@ -128,6 +137,12 @@ pub const WRW_WEAR_SLIP_RIGID: i32 = 2;
 pub const WRW_USFD_CONTINUOUS: i32 = 1;
 /// `usfd_policy`: the published branches (a drop at 77.2).
 pub const WRW_USFD_AS_PUBLISHED: i32 = 2;
+/// `profile_update`: never (the default).
+pub const WRW_PROFILE_UPDATE_NONE: i32 = 1;
+/// `profile_update`: after every `profile_update_distance` rolled.
+pub const WRW_PROFILE_UPDATE_DISTANCE: i32 = 2;
+/// `profile_update`: when the depth added since the last update reaches `profile_update_depth`.
+pub const WRW_PROFILE_UPDATE_DEPTH: i32 = 3;
 
 const _: () = {
     use crate::model::{ContactModel, LoadMode, OmegaMode, RigidSlip};
@@ -181,6 +196,19 @@ const _: () = {
     assert!(matches!(
         USFD_POLICIES.items[1].value,
         UsfdPolicy::AsPublished
+    ));
+    use crate::wear::ProfileUpdate;
+    assert!(matches!(
+        PROFILE_UPDATES.items[0].value,
+        ProfileUpdate::None
+    ));
+    assert!(matches!(
+        PROFILE_UPDATES.items[1].value,
+        ProfileUpdate::Distance
+    ));
+    assert!(matches!(
+        PROFILE_UPDATES.items[2].value,
+        ProfileUpdate::Depth
     ));
 };
 
@@ -254,6 +282,34 @@ pub struct WrwConfig {
     pub usfd_policy: i32,
     /// `WRW_TANGENTIAL_*`.
     pub tangential_model: i32,
+    /// Factor on the wear increments of [`wrw_model_wear_step`] (1 = physical).
+    pub wear_scale: f64,
+    /// `WRW_PROFILE_UPDATE_*`: when [`wrw_model_wear_step`] reports a profile update due.
+    pub profile_update: i32,
+    /// Distance rolled between profile updates (m), with `WRW_PROFILE_UPDATE_DISTANCE`.
+    pub profile_update_distance: f64,
+    /// Depth added since the last update that calls for one (m), with `WRW_PROFILE_UPDATE_DEPTH`.
+    pub profile_update_depth: f64,
+    /// σ of the Gaussian smoothing of the depth at a profile update (m).
+    pub wear_smoothing: f64,
+    /// Relative tolerance of the prescribed-load solves.
+    pub load_tolerance: f64,
+}
+
+/// The accumulated wear of a model ([`wrw_model_wear_totals`]); index 0 is the left wheel.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, Default)]
+pub struct WrwWearTotals {
+    /// Distance rolled (m): the sum of |speed|·h over the steps.
+    pub rolled: f64,
+    /// Profile updates made.
+    pub updates: u32,
+    /// Largest accumulated depth (m).
+    pub max_depth: [f64; 2],
+    /// Worn cross-section ∫ δ ds (m²).
+    pub worn_area: [f64; 2],
+    /// Worn mass of the wheel ρ ∫ δ 2π r ds (kg).
+    pub worn_mass: [f64; 2],
 }
 
 /// A model: opaque to C. Its pointer is a live handle (crate::handle): looked up before use, held
@@ -262,6 +318,9 @@ pub struct WrwModel {
     ev: Evaluator,
     /// Whether the last evaluation succeeded (its wear arrays are then readable).
     evaluated: bool,
+    /// The accumulated wear (core units) and the grids' geometry.
+    wear: WearState,
+    geo: WearGeometry,
 }
 
 /// The registry tag of models.
@@ -345,6 +404,12 @@ pub unsafe extern "C" fn wrw_config_default(out: *mut WrwConfig) -> i32 {
         wear_slip: WEAR_SLIPS.number(p.wear_slip),
         usfd_policy: USFD_POLICIES.number(p.usfd_policy),
         tangential_model: TANGENTIAL_MODELS.number(p.tangential_model),
+        wear_scale: p.wear_scale,
+        profile_update: PROFILE_UPDATES.number(p.profile_update),
+        profile_update_distance: p.profile_update_distance,
+        profile_update_depth: p.profile_update_depth,
+        wear_smoothing: p.wear_smoothing,
+        load_tolerance: p.load_tolerance,
     };
     // SAFETY: non-NULL and writable by the contract.
     unsafe { out.write(cfg) };
@@ -413,8 +478,20 @@ fn parameters(c: &WrwConfig) -> Result<(Parameters, String), String> {
         hardness: c.hardness,
         wear_grid_from: c.wear_grid_from,
         wear_grid_to: c.wear_grid_to,
+        wear_scale: c.wear_scale,
+        profile_update_distance: c.profile_update_distance,
+        profile_update_depth: c.profile_update_depth,
+        wear_smoothing: c.wear_smoothing,
+        load_tolerance: c.load_tolerance,
         ..Parameters::default()
     };
+    if !PROFILE_UPDATES.set(&mut p.profile_update, c.profile_update) {
+        return Err(format!(
+            "profile_update = {} is not one of: {}",
+            c.profile_update,
+            PROFILE_UPDATES.list()
+        ));
+    }
     let bad = |what: &str, v: i32, list: String| format!("{what} = {v} is not one of: {list}");
     if !CONTACT_MODELS.set(&mut p.contact_model, c.contact_model) {
         return Err(bad("contact_model", c.contact_model, CONTACT_MODELS.list()));
@@ -484,11 +561,16 @@ pub unsafe extern "C" fn wrw_model_new(cfg: *const WrwConfig) -> *mut WrwModel {
         let (p, dir) = parameters(&c).map_err(|e| format!("wrw_model_new: {e}"))?;
         let dir = (!dir.is_empty()).then(|| Path::new(&dir).to_path_buf());
         let ev = Evaluator::new(&p, dir.as_deref()).map_err(|e| format!("wrw_model_new: {e}"))?;
+        let core = ev.model();
+        let geo = WearGeometry::new([core.wear_grid(0), core.wear_grid(1)]);
+        let wear = WearState::new(geo.len());
         Ok(handle::new(
             MODEL_TAG,
             WrwModel {
                 ev,
                 evaluated: false,
+                wear,
+                geo,
             },
         ) as *mut WrwModel)
     }));
@@ -539,6 +621,12 @@ pub unsafe extern "C" fn wrw_model_evaluate(
                 // SAFETY: as above.
                 unsafe { out.write(r) };
                 model.evaluated = true;
+                let WrwModel { ev, wear, .. } = &mut *model;
+                let core = ev.model();
+                wear.set_rate(
+                    [core.wear_per_revolution(0), core.wear_per_revolution(1)],
+                    r.solved_omega,
+                );
                 Ok(())
             }
             Err(e) => Err(format!("wrw_model_evaluate: {}", e.message(true))),
@@ -566,6 +654,7 @@ enum GridArray {
     Grid,
     PerRevolution,
     RigidSlip,
+    Depth,
 }
 
 /// Copy array `what` of wheel `side` of model `m` into `out` (at most `n` values, SI units);
@@ -598,6 +687,7 @@ unsafe fn grid_array(
         let points = core.wear_grid(s).len();
         let (src, scale): (&[f64], f64) = match what {
             GridArray::Grid => (core.wear_grid(s).lateral(), 1e-3),
+            GridArray::Depth => (&model.wear.depth[s], 1e-3),
             _ if !model.evaluated => {
                 return Err(format!(
                     "{func}: no successful wrw_model_evaluate on this model yet (or the last one failed)"
@@ -615,6 +705,12 @@ unsafe fn grid_array(
         }
         Ok(points as i32)
     }));
+    status(func, r)
+}
+
+/// The return value of a function whose body gave `r`: its number, or −1 with the message (a
+/// caught panic named as one, under `func`).
+fn status(func: &str, r: std::thread::Result<Result<i32, String>>) -> i32 {
     match r {
         Ok(Ok(k)) => k,
         Ok(Err(e)) => {
@@ -629,6 +725,143 @@ unsafe fn grid_array(
             -1
         }
     }
+}
+
+/// Run `f` on the model behind `m`, held by this call, catching panics: [`status`].
+fn with_model(
+    func: &str,
+    m: *const WrwModel,
+    f: impl FnOnce(&mut WrwModel) -> Result<i32, String>,
+) -> i32 {
+    let r = catch_unwind(AssertUnwindSafe(|| {
+        let mut model = model_of(func, m)?;
+        f(&mut model)
+    }));
+    status(func, r)
+}
+
+/// Accumulate a step of `h` s at `speed` (m/s) with the last successful evaluation's depth per
+/// revolution and ω: the depth grows by it × |ω|·h/2π × `wear_scale` at each grid point, the
+/// distance rolled by |speed|·h. Returns 1 when a profile update is now due by the
+/// configuration's `profile_update` policy ([`wrw_model_profile_update`] makes it), 0 when not,
+/// −1 on failure (no successful evaluation yet, `h` negative or not finite, `speed` not finite).
+///
+/// # Safety
+/// `m` is any pointer (looked up among the live models before use).
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn wrw_model_wear_step(m: *mut WrwModel, h: f64, speed: f64) -> i32 {
+    const F: &str = "wrw_model_wear_step";
+    with_model(F, m, |model| {
+        if !model.evaluated {
+            return Err(format!(
+                "{F}: no successful wrw_model_evaluate on this model yet (or the last one failed)"
+            ));
+        }
+        if !(h.is_finite() && h >= 0.0 && speed.is_finite()) {
+            return Err(format!(
+                "{F}: h = {h} s must be finite and ≥ 0, speed = {speed} m/s finite"
+            ));
+        }
+        let p = model.ev.params();
+        let (scale, policy) = (p.wear_scale, p.profile_update);
+        let (distance, depth) = (p.profile_update_distance, p.profile_update_depth);
+        model.wear.step(h, speed, scale);
+        Ok(model.wear.update_due(policy, distance, depth) as i32)
+    })
+}
+
+/// The accumulated wear depth (m, normal to the profile) at each point of wheel `side`'s wear
+/// grid. Written and returned as [`wrw_model_wear_grid`].
+///
+/// # Safety
+/// As [`wrw_model_wear_grid`].
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn wrw_model_wear_depth(
+    m: *const WrwModel,
+    side: i32,
+    out: *mut f64,
+    n: usize,
+) -> i32 {
+    // SAFETY: the caller's contract.
+    unsafe { grid_array("wrw_model_wear_depth", GridArray::Depth, m, side, out, n) }
+}
+
+/// The accumulated wear's totals into `out`: distance rolled, updates, and per wheel the largest
+/// depth, the worn area and mass (with the configuration's density). Returns 0, or −1.
+///
+/// # Safety
+/// `m` as in [`wrw_model_wear_step`]; `out` is NULL or writable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn wrw_model_wear_totals(m: *const WrwModel, out: *mut WrwWearTotals) -> i32 {
+    const F: &str = "wrw_model_wear_totals";
+    with_model(F, m, |model| {
+        if out.is_null() {
+            return Err(format!("{F}: out is NULL"));
+        }
+        let w = &model.wear;
+        let mut t = WrwWearTotals {
+            rolled: w.rolled,
+            updates: w.updates,
+            ..WrwWearTotals::default()
+        };
+        for s in 0..2 {
+            let sum = model
+                .geo
+                .summary(s, &w.depth[s], w.depth_band[s], model.ev.params().density);
+            t.max_depth[s] = sum.max_depth;
+            t.worn_area[s] = sum.worn_area;
+            t.worn_mass[s] = sum.worn_mass;
+        }
+        // SAFETY: non-NULL, writable by the contract.
+        unsafe { out.write(t) };
+        Ok(0)
+    })
+}
+
+/// Put the model on the worn wheels now: each unworn wheel less the total accumulated depth,
+/// smoothed by `wear_smoothing`, along the normal (as the FMU's profile update; the wear grid
+/// stays on the unworn wheels). The next evaluation runs on them. Returns 0, or −1 (the worn
+/// wheel does not fit the track: the model is unchanged).
+///
+/// # Safety
+/// `m` as in [`wrw_model_wear_step`].
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn wrw_model_profile_update(m: *mut WrwModel) -> i32 {
+    const F: &str = "wrw_model_profile_update";
+    with_model(F, m, |model| {
+        let WrwModel { ev, wear, geo, .. } = model;
+        let k = wear.updates + 1;
+        let smoothing = ev.params().wear_smoothing * 1e3;
+        let label = crate::wear::accumulate::update_label(k, wear.rolled);
+        geo.worn_wheels(ev.unworn_wheels(), &wear.depth, smoothing, &label)
+            .and_then(|wheels| ev.set_wheels(wheels))
+            .map_err(|e| format!("{F}: profile update {k}: {e}"))?;
+        wear.mark_update();
+        model.evaluated = false;
+        Ok(0)
+    })
+}
+
+/// No wear: the accumulated depth, distance and updates cleared, the model back on the unworn
+/// wheels. Returns 0, or −1.
+///
+/// # Safety
+/// `m` as in [`wrw_model_wear_step`].
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn wrw_model_wear_reset(m: *mut WrwModel) -> i32 {
+    const F: &str = "wrw_model_wear_reset";
+    with_model(F, m, |model| {
+        if model.ev.is_worn() {
+            let unworn = model.ev.unworn_wheels().clone();
+            model
+                .ev
+                .set_wheels(unworn)
+                .map_err(|e| format!("{F}: {e}"))?;
+        }
+        model.wear.clear();
+        model.evaluated = false;
+        Ok(0)
+    })
 }
 
 /// The wear grid of wheel `side` (0 left, 1 right): the lateral profile coordinate y_p (m) of

@@ -277,3 +277,115 @@ fn the_loaded_library_reports_the_abi_version_of_its_header() {
     let header = std::fs::read_to_string("include/wheel_rail_wear.h").unwrap();
     assert!(header.contains(&format!("#define WRW_ABI_VERSION {WRW_ABI_VERSION}")));
 }
+
+/// The C API's wear accumulation and profile update are the FMU's (one implementation,
+/// `wear::accumulate`): over 40 steps with profile updates every metre, the accumulated depth,
+/// the totals, the update count and the forces on the worn wheels equal the FMU's bit for bit.
+#[test]
+fn wear_accumulation_and_profile_updates_equal_the_fmu_s() {
+    use wheel_rail_wear::fmi::host::{Fmu, Log};
+    let vr = |n: &str| {
+        wheel_rail_wear::fmi::variables::variables()
+            .into_iter()
+            .find(|v| v.name == n)
+            .unwrap_or_else(|| panic!("{n}"))
+            .vr
+    };
+    let log = Log::default();
+    let fmu = Fmu::new("fmu", &log);
+    assert_eq!(
+        fmu.set_ints(&[
+            (vr("normalMode"), 1),
+            (vr("contactModel"), 1),
+            (vr("profileUpdate"), 2)
+        ]),
+        0
+    );
+    assert_eq!(
+        fmu.set_reals(&[
+            (vr("ws.z"), -8e-5),
+            (vr("wearScale"), 1e6),
+            (vr("profileUpdateDistance"), 1.0)
+        ]),
+        0
+    );
+    assert_eq!(fmu.initialise(), 0);
+    let mut cfg = config();
+    cfg.normal_mode = WRW_NORMAL_PENETRATION;
+    cfg.contact_model = WRW_CONTACT_HERTZ;
+    cfg.wear_scale = 1e6;
+    cfg.profile_update = WRW_PROFILE_UPDATE_DISTANCE;
+    cfg.profile_update_distance = 1.0;
+    let depth_vrs: Vec<u32> = (1..=201)
+        .map(|i| vr(&format!("left.wearDepth[{i}]")))
+        .collect();
+    let h = 1e-3;
+    // SAFETY: valid config, live model, arrays of the lengths passed.
+    unsafe {
+        let m = wrw_model_new(&cfg);
+        assert!(!m.is_null(), "{}", last_error());
+        let mut updates = 0;
+        for k in 0..40 {
+            let t = k as f64 * h;
+            let (y, vy) = (3e-3 * (t * 9.0).sin(), 0.027 * (t * 9.0).cos());
+            assert_eq!(fmu.set_reals(&[(vr("ws.y"), y), (vr("ws.vy"), vy)]), 0);
+            // the forces the step's wear comes from (after a profile update inside the step the
+            // FMU's outputs are those of the worn wheels)
+            let fy = fmu.get_reals(&[vr("left.Fy")]).1[0];
+            assert_eq!(fmu.do_step(t, h), 0);
+            let mut st = state();
+            (st.y, st.z, st.vy) = (y, -8e-5, vy);
+            let mut r = WrwResult::default();
+            assert_eq!(wrw_model_evaluate(m, &st, &mut r), 0, "{}", last_error());
+            assert_eq!(r.wheels[0].force[1].to_bits(), fy.to_bits(), "step {k}");
+            match wrw_model_wear_step(m, h, st.speed) {
+                1 => {
+                    assert_eq!(wrw_model_profile_update(m), 0, "{}", last_error());
+                    updates += 1;
+                }
+                0 => {}
+                _ => panic!("{}", last_error()),
+            }
+            let mut depth = vec![0.0; 201];
+            assert_eq!(wrw_model_wear_depth(m, 0, depth.as_mut_ptr(), 201), 201);
+            let want = fmu.get_reals(&depth_vrs).1;
+            assert!(
+                depth
+                    .iter()
+                    .zip(&want)
+                    .all(|(a, b)| a.to_bits() == b.to_bits()),
+                "step {k}"
+            );
+            let mut tot = WrwWearTotals::default();
+            assert_eq!(wrw_model_wear_totals(m, &mut tot), 0);
+            assert_eq!(
+                tot.updates as i32,
+                fmu.get_ints(&[vr("profileUpdates")]).1[0]
+            );
+            assert_eq!(
+                tot.max_depth[0].to_bits(),
+                fmu.get_reals(&[vr("left.wearDepthMax")]).1[0].to_bits()
+            );
+            assert_eq!(
+                tot.worn_mass[1].to_bits(),
+                fmu.get_reals(&[vr("right.wornMass")]).1[0].to_bits()
+            );
+            let rolled = fmu.get_reals(&[vr("distance")]).1[0];
+            assert!(
+                (tot.rolled - rolled).abs() <= 1e-12 * rolled,
+                "{} vs {rolled}",
+                tot.rolled
+            );
+        }
+        assert!(updates >= 3, "{updates}");
+        // errors: a negative step; reset goes back to no wear and the unworn wheels
+        assert_eq!(wrw_model_wear_step(m, -1.0, 80.0), -1);
+        assert!(last_error().contains("h = -1 s"), "{}", last_error());
+        assert_eq!(wrw_model_wear_reset(m), 0);
+        assert_eq!(wrw_model_wear_step(m, h, 80.0), -1);
+        let mut tot = WrwWearTotals::default();
+        assert_eq!(wrw_model_wear_totals(m, &mut tot), 0);
+        assert_eq!((tot.updates, tot.rolled, tot.max_depth[0]), (0, 0.0, 0.0));
+        wrw_model_free(m);
+    }
+}

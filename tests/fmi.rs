@@ -363,7 +363,11 @@ fn state_machine_refuses_illegal_calls_with_a_message() {
             ),
             3
         );
-        assert!(messages(&log).contains("is not an input"), "{}", messages(&log));
+        assert!(
+            messages(&log).contains("is not an input"),
+            "{}",
+            messages(&log)
+        );
         assert_eq!(fmi2Reset(c.raw()), 0);
         assert_eq!(c.initialise(), 0);
     }

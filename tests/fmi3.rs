@@ -321,11 +321,17 @@ fn fmu_state_round_trips_through_serialisation() {
         let mut st4 = ptr::null_mut();
         assert_eq!(fmi3GetFMUState(c.raw(), &mut st4), 0);
         let mut b4 = vec![0u8; size];
-        assert_eq!(fmi3SerializeFMUState(c.raw(), st4, b4.as_mut_ptr(), size), 0);
+        assert_eq!(
+            fmi3SerializeFMUState(c.raw(), st4, b4.as_mut_ptr(), size),
+            0
+        );
         let want = held(&c);
         let e = Fmu3::new("fresh", &log);
         let mut st5 = ptr::null_mut();
-        assert_eq!(fmi3DeserializeFMUState(e.raw(), b4.as_ptr(), size, &mut st5), 0);
+        assert_eq!(
+            fmi3DeserializeFMUState(e.raw(), b4.as_ptr(), size, &mut st5),
+            0
+        );
         assert_eq!(fmi3SetFMUState(e.raw(), st5), 0);
         assert_eq!(held(&e), want, "fresh instance, held inputs");
         assert_eq!(fmi3FreeFMUState(c.raw(), &mut st4), 0);

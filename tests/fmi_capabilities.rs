@@ -30,7 +30,10 @@ fn capabilities(xml: &str) -> Vec<(String, BTreeMap<String, String>)> {
                         )
                     })
                     .collect();
-                out.push((String::from_utf8_lossy(e.name().as_ref()).into_owned(), attrs));
+                out.push((
+                    String::from_utf8_lossy(e.name().as_ref()).into_owned(),
+                    attrs,
+                ));
             }
             Event::Eof => return out,
             _ => {}
@@ -215,7 +218,10 @@ fn model_exchange_state() {
             let (mut e, mut term) = (0, 0);
             assert_eq!(fmi2SetTime(c.raw(), t), 0);
             assert_eq!(c.set_reals(&[(101, t)]), 0);
-            assert_eq!(fmi2CompletedIntegratorStep(c.raw(), 1, &mut e, &mut term), 0);
+            assert_eq!(
+                fmi2CompletedIntegratorStep(c.raw(), 1, &mut e, &mut term),
+                0
+            );
             c.get_reals(&all_real_vrs()).1
         };
         step(1e-3);
@@ -234,7 +240,10 @@ fn model_exchange_state() {
         let (mut e, mut term) = (0, 0);
         assert_eq!(fmi2SetTime(d.raw(), 2e-3), 0);
         assert_eq!(d.set_reals(&[(101, 2e-3)]), 0);
-        assert_eq!(fmi2CompletedIntegratorStep(d.raw(), 1, &mut e, &mut term), 0);
+        assert_eq!(
+            fmi2CompletedIntegratorStep(d.raw(), 1, &mut e, &mut term),
+            0
+        );
         assert_eq!(d.get_reals(&all_real_vrs()).1, a);
         fmi2FreeFMUstate(c.raw(), &mut st);
         fmi2FreeFMUstate(d.raw(), &mut st2);
@@ -289,13 +298,19 @@ fn completed_integrator_step() {
     unsafe {
         use wheel_rail_wear::fmi3::export::*;
         let n = std::ptr::null_mut();
-        assert_eq!(fmi3UpdateDiscreteStates(c.raw(), n, n, n, n, n, std::ptr::null_mut()), 0);
+        assert_eq!(
+            fmi3UpdateDiscreteStates(c.raw(), n, n, n, n, n, std::ptr::null_mut()),
+            0
+        );
         assert_eq!(fmi3EnterContinuousTimeMode(c.raw()), 0);
         let speed = c.get_f64(&[vr("speed")], 1).1[0];
         assert_eq!(fmi3SetTime(c.raw(), 2e-3), 0);
         assert_eq!(c.get_f64(&[vr("distance")], 1).1[0], 0.0);
         let (mut e, mut t) = (true, true);
-        assert_eq!(fmi3CompletedIntegratorStep(c.raw(), true, &mut e, &mut t), 0);
+        assert_eq!(
+            fmi3CompletedIntegratorStep(c.raw(), true, &mut e, &mut t),
+            0
+        );
         let d = c.get_f64(&[vr("distance")], 1).1[0];
         assert!((d - 2e-3 * speed).abs() < 1e-12, "{d}");
     }

@@ -230,27 +230,53 @@ fn model_exchange_calls_are_checked() {
     let me = Fmu::new_me("me", &log);
     assert_eq!(cs.initialise(), 0);
     assert_eq!(me.initialise(), 0);
-    let last = || messages(&log).lines().last().unwrap_or_default().to_string();
+    let last = || {
+        messages(&log)
+            .lines()
+            .last()
+            .unwrap_or_default()
+            .to_string()
+    };
     // SAFETY: live instances; NULL arrays with a count of 0, or a count the FMU refuses first.
     unsafe {
         assert_eq!(fmi2SetTime(cs.raw(), 0.0), 3);
-        assert!(last().contains("fmi2SetTime: this is a co-simulation instance"), "{}", last());
+        assert!(
+            last().contains("fmi2SetTime: this is a co-simulation instance"),
+            "{}",
+            last()
+        );
         assert_eq!(fmi2DoStep(me.raw(), 0.0, 1e-3, 0), 3);
-        assert!(last().contains("fmi2DoStep: this is a model-exchange instance"), "{}", last());
+        assert!(
+            last().contains("fmi2DoStep: this is a model-exchange instance"),
+            "{}",
+            last()
+        );
         // in event mode: no completed steps
         let (mut e, mut t) = (0, 0);
         assert_eq!(fmi2CompletedIntegratorStep(me.raw(), 1, &mut e, &mut t), 3);
-        assert!(last().contains("not allowed in state EventMode"), "{}", last());
+        assert!(
+            last().contains("not allowed in state EventMode"),
+            "{}",
+            last()
+        );
         assert_eq!(fmi2GetDerivatives(me.raw(), std::ptr::null_mut(), 0), 0);
         assert_eq!(fmi2GetEventIndicators(me.raw(), std::ptr::null_mut(), 0), 0);
         let mut x = [0.0];
         assert_eq!(fmi2GetContinuousStates(me.raw(), x.as_mut_ptr(), 1), 3);
-        assert!(last().contains("nx = 1: this FMU has no continuous states"), "{}", last());
+        assert!(
+            last().contains("nx = 1: this FMU has no continuous states"),
+            "{}",
+            last()
+        );
         to_continuous(&me);
         assert_eq!(fmi2SetTime(me.raw(), 2e-3), 0);
         assert_eq!(completed(&me).0, 0);
         assert_eq!(fmi2SetTime(me.raw(), 1e-3), 3);
-        assert!(last().contains("before the last completed integrator step"), "{}", last());
+        assert!(
+            last().contains("before the last completed integrator step"),
+            "{}",
+            last()
+        );
         assert_eq!(fmi2NewDiscreteStates(me.raw(), std::ptr::null_mut()), 3);
         assert!(last().contains("NULL"), "{}", last());
         assert_eq!(fmi2Terminate(me.raw()), 0);
@@ -260,8 +286,19 @@ fn model_exchange_calls_are_checked() {
 /// The outputs whose derivatives are checked: forces and moments of both wheels, the first
 /// patch's normal force and creep forces.
 const UNKNOWNS: &[&str] = &[
-    "left.Fx", "left.Fy", "left.Fz", "left.Mx", "left.Mz", "right.Fx", "right.Fy", "right.Fz",
-    "right.Mx", "right.Mz", "left.p1.N", "left.p1.Tlong", "left.p1.Tlat",
+    "left.Fx",
+    "left.Fy",
+    "left.Fz",
+    "left.Mx",
+    "left.Mz",
+    "right.Fx",
+    "right.Fy",
+    "right.Fz",
+    "right.Mx",
+    "right.Mz",
+    "left.p1.N",
+    "left.p1.Tlong",
+    "left.p1.Tlat",
 ];
 
 /// The kinematic inputs, with the step of the central difference taken from outside (10 × the
@@ -304,7 +341,10 @@ fn directional_derivatives_agree_with_central_differences_from_outside() {
     for (model, cm) in [("Hertz", 1), ("RNHM", 3)] {
         let log = Log::default();
         let c = Fmu::new_me("jac", &log);
-        assert_eq!(c.set_ints(&[(vr("normalMode"), 1), (vr("contactModel"), cm)]), 0);
+        assert_eq!(
+            c.set_ints(&[(vr("normalMode"), 1), (vr("contactModel"), cm)]),
+            0
+        );
         assert_eq!(
             c.set_reals(&[
                 (vr("ws.y"), 3e-3),
@@ -421,7 +461,10 @@ fn fmi3_model_exchange_and_derivatives() {
             assert_eq!(fmi3SetTime(me3.raw(), t), 0);
             assert_eq!(me3.set_f64(&inputs(k)), 0);
             let (mut e, mut term) = (true, true);
-            assert_eq!(fmi3CompletedIntegratorStep(me3.raw(), true, &mut e, &mut term), 0);
+            assert_eq!(
+                fmi3CompletedIntegratorStep(me3.raw(), true, &mut e, &mut term),
+                0
+            );
             assert!(!e && !term);
             assert_eq!(set_time(&me2, t), 0);
             assert_eq!(me2.set_reals(&inputs(k)), 0);

@@ -70,3 +70,69 @@ fn header_declares_the_api_and_no_fmi_function() {
         .any(|(i, _)| h[i + 4..].starts_with(|c: char| c.is_ascii_uppercase()));
     assert!(!fmi, "the header must not declare FMI functions or types");
 }
+
+/// The C API's configuration is checked against the FMU's parameter table: every parameter has a
+/// `WrwConfig` field named as it is in snake case, of its type (char* for strings, int32_t for
+/// Integers and Enumerations, double for Reals), and every field is a parameter, except the
+/// resource folder (the C caller's, where the FMU has its resources/).
+#[test]
+fn wrw_config_mirrors_the_parameter_table() {
+    use wheel_rail_wear::fmi::variables::{INT_PARAMS, REAL_PARAMS, STR_PARAMS};
+    let header = generate();
+    let body = header
+        .split("typedef struct WrwConfig {")
+        .nth(1)
+        .and_then(|b| b.split("} WrwConfig;").next())
+        .expect("WrwConfig in the header");
+    let mut fields = std::collections::BTreeMap::new();
+    for line in body.lines().map(str::trim) {
+        if line.starts_with("/*") || line.starts_with('*') || !line.ends_with(';') {
+            continue;
+        }
+        let decl = line.trim_end_matches(';');
+        let (ty, name) = decl.rsplit_once(' ').unwrap();
+        let (ty, name) = if let Some(n) = name.strip_prefix('*') {
+            (format!("{ty}*"), n)
+        } else {
+            (ty.to_string(), name)
+        };
+        fields.insert(name.to_string(), ty);
+    }
+    let snake = |n: &str| {
+        let mut s = String::new();
+        for c in n.chars() {
+            if c.is_ascii_uppercase() {
+                s.push('_');
+                s.push(c.to_ascii_lowercase());
+            } else {
+                s.push(c);
+            }
+        }
+        s
+    };
+    let c_only = ["resource_dir"];
+    let mut want = std::collections::BTreeMap::new();
+    let field_of = snake;
+    for d in REAL_PARAMS {
+        want.insert(field_of(d.name), "double".to_string());
+    }
+    for d in INT_PARAMS {
+        want.insert(field_of(d.name), "int32_t".to_string());
+    }
+    for d in STR_PARAMS {
+        want.insert(field_of(d.name), "const char*".to_string());
+    }
+    for (name, ty) in &want {
+        assert_eq!(
+            fields.get(name),
+            Some(ty),
+            "parameter field {name}: {ty} in WrwConfig"
+        );
+    }
+    for name in fields.keys() {
+        assert!(
+            want.contains_key(name) || c_only.contains(&name.as_str()),
+            "WrwConfig.{name} is not a parameter of the FMU"
+        );
+    }
+}

@@ -290,17 +290,7 @@ pub const USFD_POLICIES: EnumTable<UsfdPolicy> = EnumTable {
     ],
 };
 
-/// When the accumulated wear is applied to the wheel profiles.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum ProfileUpdate {
-    /// Never: the contact stays on the unworn profiles.
-    #[default]
-    None,
-    /// After every `profileUpdateDistance` rolled.
-    Distance,
-    /// When the depth added since the last update reaches `profileUpdateDepth` somewhere.
-    Depth,
-}
+pub use crate::wear::ProfileUpdate;
 
 /// Profile update policies.
 pub const PROFILE_UPDATES: EnumTable<ProfileUpdate> = EnumTable {

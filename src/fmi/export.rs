@@ -706,7 +706,8 @@ macro_rules! no_states {
     };
 }
 
-const ME_GET: u8 = allowed::INIT | allowed::EVENT | allowed::CONT | allowed::TERMINATED | allowed::ERROR;
+const ME_GET: u8 =
+    allowed::INIT | allowed::EVENT | allowed::CONT | allowed::TERMINATED | allowed::ERROR;
 
 no_states! {
     /// Model exchange: no continuous states (nx = 0).

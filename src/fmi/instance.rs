@@ -35,13 +35,14 @@ use super::si::{WrwResult, WrwState, WrwWheel};
 use super::uri::resource_dir;
 use super::variables::{
     Causality, FMU_PATCHES, INPUTS, INT_PARAMS, INT_VR, PATCH_OUTPUTS, REAL_PARAMS, REAL_VR_END,
-    STR_PARAMS, STR_VR, Start, VR_DISTANCE, VR_SPEED, VR_PATCHES, VR_PROFILE_UPDATES, VR_STATUS, Var,
-    VarType, Variability, WEAR_POINTS, WHEEL_OUTPUTS, WHEEL_WEAR_OUTPUTS, WHEELSET_OUTPUTS,
+    STR_PARAMS, STR_VR, Start, VR_DISTANCE, VR_PATCHES, VR_PROFILE_UPDATES, VR_SPEED, VR_STATUS,
+    Var, VarType, Variability, WEAR_POINTS, WHEEL_OUTPUTS, WHEEL_WEAR_OUTPUTS, WHEELSET_OUTPUTS,
     WearArray, array_vr, patch_vr, variables, wheel_vr,
 };
 use super::variables::{DISTANCE_RANGE, WEAR_DEPTH_RANGE};
-use super::wear::{WearGeometry, WearState};
 use crate::model::{STATUS_CLAMPED, STATUS_NOT_CONVERGED};
+use crate::wear::accumulate::update_label;
+use crate::wear::{WearGeometry, WearState};
 
 mod derivatives;
 mod model_exchange;
@@ -192,7 +193,10 @@ const FMI3_NAMES: &[(&str, &str)] = &[
     ("fmi2FreeFMUstate", "fmi3FreeFMUState"),
     ("fmi2NewDiscreteStates", "fmi3UpdateDiscreteStates"),
     ("fmi2GetDerivatives", "fmi3GetContinuousStateDerivatives"),
-    ("fmi2GetDirectionalDerivative", "fmi3GetDirectionalDerivative"),
+    (
+        "fmi2GetDirectionalDerivative",
+        "fmi3GetDirectionalDerivative",
+    ),
     ("StepComplete", "StepMode"),
 ];
 
@@ -879,7 +883,10 @@ impl Instance {
                 Ok(e) => {
                     // the tracking and the solves' start stay: they belong to the values (a
                     // restored FMU state brings its own), and setting a parameter clears them
-                    self.wear_geo = Some(WearGeometry::new(&e));
+                    self.wear_geo = Some(WearGeometry::new([
+                        e.model().wear_grid(0),
+                        e.model().wear_grid(1),
+                    ]));
                     self.evaluator = Some(e);
                     self.wheels_dirty = self.v.wear.updates > 0;
                 }
@@ -910,7 +917,7 @@ impl Instance {
             (Some(ev), Some(geo)) => {
                 let smoothing = ev.params().wear_smoothing * 1e3;
                 let label = update_label(w.updates, w.rolled_at_update);
-                geo.worn_wheels(ev, &w.depth_at_update, smoothing, &label)
+                geo.worn_wheels(ev.unworn_wheels(), &w.depth_at_update, smoothing, &label)
                     .and_then(|wheels| ev.set_wheels(wheels))
             }
             _ => Err("no model".to_string()),
@@ -1042,7 +1049,7 @@ impl Instance {
         let r = match (self.evaluator.as_mut(), self.wear_geo.as_mut()) {
             (Some(ev), Some(geo)) => {
                 let smoothing = ev.params().wear_smoothing * 1e3;
-                geo.worn_wheels(ev, &w.depth, smoothing, &label)
+                geo.worn_wheels(ev.unworn_wheels(), &w.depth, smoothing, &label)
                     .and_then(|wheels| ev.set_wheels(wheels))
             }
             _ => Err("no model".to_string()),
@@ -1943,7 +1950,12 @@ impl Instance {
         if let Some(t) = s.stop_time {
             finite(&"the stop time", t)?;
         }
-        in_range(&"the time the accumulation reached", s.step_start, -f64::MAX, s.time)?;
+        in_range(
+            &"the time the accumulation reached",
+            s.step_start,
+            -f64::MAX,
+            s.time,
+        )?;
         let cs_only = s.state == State::StepComplete;
         let me_only = matches!(s.state, State::EventMode | State::ContinuousTimeMode);
         match self.interface {
@@ -2210,10 +2222,6 @@ pub fn is_array_element(vr: u32) -> bool {
 }
 
 /// The name part of a worn profile: "update k after d m".
-fn update_label(k: u32, rolled: f64) -> String {
-    format!("profile update {k} after {rolled} m")
-}
-
 struct Reader<'a> {
     b: &'a [u8],
     at: usize,

@@ -24,4 +24,3 @@ pub mod si;
 pub mod types;
 pub mod uri;
 pub mod variables;
-pub mod wear;

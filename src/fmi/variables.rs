@@ -34,8 +34,8 @@
 
 use super::config::{self, EnumKind, Parameters};
 use super::si::{WrwPatch, WrwResult, WrwState, WrwWheel};
-use super::wear::WearSummary;
 use crate::tangential::creepage::V_REG_MM_S;
+use crate::wear::WearSummary;
 
 /// FMI causality.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -33,10 +33,12 @@
 //! In a step of length h the wheel turns |ω| h / 2π times (= V h / 2πr at pure rolling on radius r),
 //! so the increment is δ(y) · |ω| h / 2π.
 
+pub mod accumulate;
 pub mod depth;
 pub mod laws;
 pub mod update;
 
+pub use accumulate::{ProfileUpdate, WearGeometry, WearState, WearSummary};
 pub use depth::{ProfileWearGrid, strip_depth_per_revolution};
 pub use laws::{UsfdPolicy, WearLaw};
 

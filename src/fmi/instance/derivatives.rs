@@ -50,10 +50,7 @@ impl Instance {
         seed: &[f64],
         out: &mut [f64],
     ) -> Status {
-        if !self.allowed(
-            func,
-            allowed::INIT | allowed::RUNNING | allowed::TERMINATED,
-        ) {
+        if !self.allowed(func, allowed::INIT | allowed::RUNNING | allowed::TERMINATED) {
             return Status::Error;
         }
         let mut defs: [Option<&'static InputDef>; INPUTS.len()] = [None; INPUTS.len()];
@@ -124,9 +121,7 @@ impl Instance {
                 return self.error(func, "no model");
             };
             let mut res = ev.evaluate(&st, guess);
-            if guess.is_some()
-                && matches!(&res, Ok(r) if r.status & STATUS_NOT_CONVERGED != 0)
-            {
+            if guess.is_some() && matches!(&res, Ok(r) if r.status & STATUS_NOT_CONVERGED != 0) {
                 res = ev.evaluate(&st, None);
             }
             let r = match res {
@@ -138,7 +133,11 @@ impl Instance {
                         self.v.time,
                         e.message(false)
                     );
-                    self.log(Status::Discard, super::LOG_WARNING, &format!("{func}: {msg}"));
+                    self.log(
+                        Status::Discard,
+                        super::LOG_WARNING,
+                        &format!("{func}: {msg}"),
+                    );
                     return Status::Discard;
                 }
             };
@@ -150,7 +149,11 @@ impl Instance {
             self.quiet = false;
             for (o, &vr) in out.iter_mut().zip(unknowns) {
                 let f = self.v.reals[self.index.slot(vr)];
-                *o = if sign > 0.0 { f } else { (*o - f) / (2.0 * eps) };
+                *o = if sign > 0.0 {
+                    f
+                } else {
+                    (*o - f) / (2.0 * eps)
+                };
             }
             self.restore_probe(tracker, last_status);
         }

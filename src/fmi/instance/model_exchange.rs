@@ -113,9 +113,7 @@ impl Instance {
             return Err(Status::Error);
         }
         if self.v.update_pending {
-            if let Err(s) = self.ensure_model(F) {
-                return Err(s);
-            }
+            self.ensure_model(F)?;
             self.profile_update(F)?;
             self.v.update_pending = false;
         }

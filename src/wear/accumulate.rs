@@ -1,32 +1,48 @@
-//! The FMU's wear: the core's depth per wheel revolution accumulated over the communication
-//! steps, the outputs derived from the accumulated depth, and the profile update.
+//! Accumulated wear over time and the profile update: the core's depth per wheel revolution
+//! summed over steps, the quantities derived from the accumulated depth, and the policy that
+//! decides when the worn wheels replace the unworn ones. The FMU (`fmi::instance`) and the C API
+//! (`wrw_model_wear_*`) both run on it.
 //!
 //! # Increment
 //! Every evaluation leaves the depth per wheel revolution δ_rev(i) (mm, normal to the profile) on
 //! each wheel's wear grid ([`crate::model::WheelsetModel::wear_per_revolution`]) and the ω it was
 //! solved with. A step of length h turns the wheel |ω|·h/2π times (V·h/(2πr) at pure rolling on
-//! radius r), so it adds δ_rev(i)·|ω|·h/2π·wearScale at each grid point.
+//! radius r), so it adds δ_rev(i)·|ω|·h/2π·scale at each grid point (`scale` is the FMU's
+//! `wearScale`: a distance multiplier for accelerated studies).
 //!
 //! # Profile update
 //! Built always from the unworn profiles and the total depth (so that repeated updates do not
-//! compound the smoothing): [`crate::wear::update::worn_profile`] smooths the depth with the
-//! Gaussian of `wearSmoothing` and moves the grid points inward along the normal; the model is
-//! rebuilt on the worn wheels (same rails), the wear grid staying on the unworn ones.
+//! compound the smoothing): [`crate::wear::update::worn_profile`] smooths the depth with a
+//! Gaussian of σ = `smoothing` and moves the grid points inward along the normal; the contact
+//! model is then rebuilt on the worn wheels (same rails), the wear grid staying on the unworn
+//! ones. [`ProfileUpdate`] says when: never, every `distance` rolled, or when the depth added
+//! since the last update reaches `depth` somewhere.
 //!
 //! # State
-//! [`WearState`] is part of the FMU state: the accumulated depth, the depth per revolution and ω
-//! of the last evaluation (a step after a restored state uses them without evaluating again), the
-//! distance rolled, and at the last profile update the distance and the depth (from which the worn
-//! profiles are rebuilt when a state is restored) and the number of updates.
+//! [`WearState`] is what a continuation needs (the FMU state saves it): the accumulated depth,
+//! the depth per revolution and ω of the last evaluation (a step after a restored state uses them
+//! without evaluating again), the distance rolled, and at the last profile update the distance and
+//! the depth (from which the worn profiles are rebuilt) and the number of updates.
 #![deny(unsafe_code)]
 
 use std::f64::consts::TAU;
 use std::sync::Arc;
 
-use super::config::{Evaluator, ProfileUpdate};
+use super::ProfileWearGrid;
+use super::update::worn_profile;
 use crate::profile::Profile;
-use crate::wear::ProfileWearGrid;
-use crate::wear::update::worn_profile;
+
+/// When the accumulated wear is applied to the wheel profiles.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum ProfileUpdate {
+    /// Never: the contact stays on the unworn profiles.
+    #[default]
+    None,
+    /// After every `distance` rolled.
+    Distance,
+    /// When the depth added since the last update reaches `depth` somewhere.
+    Depth,
+}
 
 /// The accumulated wear of an instance (core units: mm, m, rad/s): part of its FMU state.
 #[derive(Debug, Clone, PartialEq)]
@@ -235,6 +251,11 @@ impl WearState {
     }
 }
 
+/// The label of profile update `k` made after `rolled` m, in the worn profiles' names.
+pub fn update_label(k: u32, rolled: f64) -> String {
+    format!("profile update {k} after {rolled} m")
+}
+
 /// A wheel's outputs derived from its accumulated depth (SI).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct WearSummary {
@@ -247,7 +268,7 @@ pub struct WearSummary {
 }
 
 /// The wear grids of the unworn wheels (left, right) and their points' geometry: for the outputs
-/// derived from the accumulated depth, and for the profile update. Built with the model.
+/// derived from the accumulated depth, and for the profile update. Built from the model's grids.
 #[derive(Debug, Clone)]
 pub struct WearGeometry {
     /// The model's grids (on the unworn wheels); their depth is a scratch copy of the state's.
@@ -258,12 +279,9 @@ pub struct WearGeometry {
 }
 
 impl WearGeometry {
-    /// From the evaluator's model (its grids lie on the unworn wheels).
-    pub fn new(ev: &Evaluator) -> Self {
-        let grids = [
-            ev.model().wear_grid(0).clone(),
-            ev.model().wear_grid(1).clone(),
-        ];
+    /// From the model's grids (left, right; they lie on the unworn wheels).
+    pub fn new(grids: [&ProfileWearGrid; 2]) -> Self {
+        let grids = [grids[0].clone(), grids[1].clone()];
         let points = std::array::from_fn(|s| {
             let g = &grids[s];
             let wheel = g.reference();
@@ -334,14 +352,14 @@ impl WearGeometry {
     /// profiles' names. The message says which wheel could not be built.
     pub fn worn_wheels(
         &mut self,
-        ev: &Evaluator,
+        unworn: &[Arc<Profile>; 2],
         depth: &[Vec<f64>; 2],
         smoothing_mm: f64,
         label: &str,
     ) -> Result<[Arc<Profile>; 2], String> {
         let mut out: [Option<Arc<Profile>>; 2] = [None, None];
         for (s, slot) in out.iter_mut().enumerate() {
-            let unworn = &ev.unworn_wheels()[s];
+            let unworn = &unworn[s];
             let g = &mut self.grids[s];
             g.depth_mut().copy_from_slice(&depth[s]);
             let name = format!("{} worn ({label})", unworn.name());
@@ -368,8 +386,8 @@ mod tests {
     #[test]
     fn the_summary_is_the_core_s() {
         let p = crate::fmi::config::Parameters::default();
-        let ev = Evaluator::new(&p, None).unwrap();
-        let geo = WearGeometry::new(&ev);
+        let ev = crate::fmi::config::Evaluator::new(&p, None).unwrap();
+        let geo = WearGeometry::new([ev.model().wear_grid(0), ev.model().wear_grid(1)]);
         let n = geo.len();
         for (a, b) in [(0, 0), (0, 3), (40, 90), (150, n), (0, n)] {
             let depth: Vec<f64> = (0..n)
