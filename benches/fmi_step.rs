@@ -5,8 +5,8 @@
 //! (docs/performance.md). `evaluate` is the core's evaluation behind a step with the wear laws on
 //! and off (`Evaluator::set_wear_enabled`): the contact step alone, and with the core's wear.
 
+use fmi_host::{Log, bench_instance, bench_parameters, bench_state, bench_step};
 use wheel_rail_wear::fmi::config::{Evaluator, Guess};
-use wheel_rail_wear::fmi::host::{Log, bench_instance, bench_parameters, bench_state, bench_step};
 
 fn main() {
     divan::main();

@@ -2,9 +2,9 @@
 //! `valgrind --tool=callgrind --callgrind-out-file=/dev/null target/release/examples/fmi_step_count CASE N`
 //! runs N steps (set ws.y and ws.vy, `fmi2DoStep`) of one instance; (I(2N) − I(N))/N is the
 //! cost of one step without the set-up. CASE as in `benches/fmi_step.rs`
-//! (`wheel_rail_wear::fmi::host::bench_case`).
+//! (`fmi_host::bench_case`).
 
-use wheel_rail_wear::fmi::host::{Log, bench_instance, bench_step};
+use fmi_host::{Log, bench_instance, bench_step};
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();

@@ -1,13 +1,13 @@
 //! The cost of the wear in an FMU step, for instruction counting under callgrind:
 //! `valgrind --tool=callgrind --callgrind-out-file=/dev/null target/release/examples/fmi_wear_cost WHAT CASE N`
-//! runs N evaluations of the benchmark case CASE (`wheel_rail_wear::fmi::host::bench_case`, the
+//! runs N evaluations of the benchmark case CASE (`fmi_host::bench_case`, the
 //! states of `bench_state`, as the FMU benchmark steps) with WHAT =
 //! `evaluate` (the core's evaluation behind a step, wear on) or `evaluate-nowear` (the wear laws
 //! off: the contact step alone). (I(2N) − I(N))/N is the cost of one. The FMU step itself:
 //! `examples/fmi_step_count.rs`; its wear functions with `--toggle-collect` (docs/performance.md).
 
+use fmi_host::{bench_parameters, bench_state};
 use wheel_rail_wear::fmi::config::{Evaluator, Guess};
-use wheel_rail_wear::fmi::host::{bench_parameters, bench_state};
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();

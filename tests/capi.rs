@@ -283,7 +283,7 @@ fn the_loaded_library_reports_the_abi_version_of_its_header() {
 /// the totals, the update count and the forces on the worn wheels equal the FMU's bit for bit.
 #[test]
 fn wear_accumulation_and_profile_updates_equal_the_fmu_s() {
-    use wheel_rail_wear::fmi::host::{Fmu, Log};
+    use fmi_host::{Fmu, Log};
     let vr = |n: &str| {
         wheel_rail_wear::fmi::variables::variables()
             .into_iter()

@@ -6,11 +6,11 @@ use std::ffi::{CString, c_void};
 use std::ptr;
 
 mod fmi_support;
+use fmi_host::fmi3::Fmu3;
 use fmi_support::*;
 use wheel_rail_wear::fmi::variables::{WEAR_POINTS, WearArray, array_vr, variables};
 use wheel_rail_wear::fmi3::description::instantiation_token;
 use wheel_rail_wear::fmi3::export::*;
-use wheel_rail_wear::fmi3::host::Fmu3;
 
 /// The FMI 2.0 and FMI 3.0 value lists of one step: every Real scalar, then each array.
 fn reals_fmi2(c: &Fmu) -> Vec<u64> {

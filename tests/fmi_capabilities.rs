@@ -7,8 +7,8 @@ use std::collections::BTreeMap;
 use std::ffi::c_void;
 
 mod fmi_support;
+use fmi_host::fmi3::Fmu3;
 use fmi_support::*;
-use wheel_rail_wear::fmi3::host::Fmu3;
 
 /// The attributes of the `<CoSimulation>` element of a model description.
 fn capabilities(xml: &str) -> Vec<(String, BTreeMap<String, String>)> {

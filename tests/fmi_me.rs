@@ -7,10 +7,10 @@
 
 mod fmi_support;
 
+use fmi_host::fmi3::Fmu3;
 use fmi_support::*;
 use wheel_rail_wear::fmi::export::*;
 use wheel_rail_wear::fmi::types::EventInfo2;
-use wheel_rail_wear::fmi3::host::Fmu3;
 
 /// Event mode → continuous-time mode (after initialisation or an event): the event's update,
 /// then fmi2EnterContinuousTimeMode. The event info.

@@ -14,10 +14,10 @@ use proptest::prelude::*;
 use proptest::test_runner::{Config, FileFailurePersistence};
 
 mod fmi_support;
+use fmi_host::fmi3::Fmu3;
 use fmi_support::*;
 use wheel_rail_wear::fmi::variables::{WEAR_POINTS, WearArray, array_vr, variables};
 use wheel_rail_wear::fmi3::export::*;
-use wheel_rail_wear::fmi3::host::Fmu3;
 use wheel_rail_wear::profile::ProfileKind;
 use wheel_rail_wear::profile::readers::{ProfileFormat, parse_profile};
 

@@ -9,12 +9,12 @@ use std::sync::Barrier;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
 mod fmi_support;
+use fmi_host::fmi3::Fmu3;
 use fmi_support::*;
 use wheel_rail_wear::capi::*;
 use wheel_rail_wear::fmi::export::*;
 use wheel_rail_wear::fmi::instance::checksum;
 use wheel_rail_wear::fmi3::export::*;
-use wheel_rail_wear::fmi3::host::Fmu3;
 
 /// A stepped penetration-mode instance.
 fn stepped(log: &Log) -> Fmu<'_> {

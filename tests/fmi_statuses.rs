@@ -11,9 +11,9 @@
 //! - a vanishing load is no contact below the documented thresholds (no 1e-43 N patches);
 //! - a refused step changes nothing (outputs, time, distance, accumulated wear).
 mod fmi_support;
+use fmi_host::fmi3::Fmu3;
 use fmi_support::*;
 use wheel_rail_wear::fmi::config::{CONTACT_MODELS, NORMAL_MODES};
-use wheel_rail_wear::fmi3::host::Fmu3;
 use wheel_rail_wear::model::{ContactModel, LoadMode, MIN_PATCH_LOAD, STATUS_NOT_CONVERGED};
 
 const OK: i32 = 0;

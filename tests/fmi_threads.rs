@@ -5,8 +5,8 @@
 use std::sync::Barrier;
 
 mod fmi_support;
+use fmi_host::fmi3::Fmu3;
 use fmi_support::*;
-use wheel_rail_wear::fmi3::host::Fmu3;
 
 /// One instance of either version.
 enum Any<'a> {

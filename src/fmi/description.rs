@@ -20,11 +20,11 @@
 //!   the speed, ω, the velocities, the curvature, the friction and the rail velocities, and they
 //!   move every contact point; the ModelStructure must hold for every value of the (fixed)
 //!   parameter `normalMode`, so the geometric outputs too depend on all inputs. As initial
-//!   unknowns they also depend on every parameter of the contact: all but `maxPenetration`
-//!   (which refuses states, but does not change an accepted one) and the wear parameters
-//!   ([`WEAR_PARAMETERS`]: at the start the contact runs on the unworn wheels whatever they are;
-//!   only a later profile update makes it depend on them); InputsAndGrid also on the grid's
-//!   placement ([`GRID_PARAMETERS`]).
+//!   unknowns they also depend on every parameter of the contact: each parameter row of the table
+//!   says what it acts on ([`Acts`]): not `maxPenetration` (which refuses states, but does not
+//!   change an accepted one, [`Acts::Nothing`]) nor the wear parameters ([`Acts::Wear`]: at the
+//!   start the contact runs on the unworn wheels whatever they are; only a later profile update
+//!   makes it depend on them); InputsAndGrid also on the grid's placement ([`Acts::grid`]).
 //! * **Steps** (`distance`, `S.wearIncrement[i]`, `S.wearDepth[i]`, `S.wearDepthMax`,
 //!   `S.wornArea`, `S.wornMass`, `profileUpdates`): they change only in `fmi2DoStep` (model exchange: `fmi2CompletedIntegratorStep`, events), summing over
 //!   the steps already taken (the step's increment uses the inputs held over it, set before the
@@ -40,7 +40,9 @@
 use std::fmt::Write;
 
 use super::config::EnumKind;
-use super::variables::{Causality, Dependence, Start, Var, VarType, grid_point_text, variables};
+use super::variables::{
+    Acts, Causality, Dependence, Start, Var, VarType, grid_point_text, variables,
+};
 
 /// The FMI model identifier: the name of the shared library in `binaries/linux64/`.
 pub const MODEL_IDENTIFIER: &str = "WheelRailWear";
@@ -73,34 +75,6 @@ pub const LOG_CATEGORIES: &[(&str, &str)] = &[
         "logCalls",
         "Every FMI function call, by name, with the state it finds (debugging an importer)",
     ),
-];
-
-/// Parameters that no output depends on (see the module docs).
-pub const NO_OUTPUT_DEPENDS_ON: &[&str] = &["maxPenetration"];
-
-/// Parameters of the wear model: the contact's outputs do not depend on them initially.
-pub const WEAR_PARAMETERS: &[&str] = &[
-    "density",
-    "hardness",
-    "wearScale",
-    "wearGridFrom",
-    "wearGridTo",
-    "profileUpdateDistance",
-    "profileUpdateDepth",
-    "wearSmoothing",
-    "wearLaw",
-    "wearDistance",
-    "wearSlip",
-    "usfdPolicy",
-    "profileUpdate",
-];
-
-/// Parameters that place the wear grid on the wheel profiles.
-pub const GRID_PARAMETERS: &[&str] = &[
-    "wheelProfile",
-    "wheelProfileRight",
-    "wearGridFrom",
-    "wearGridTo",
 ];
 
 /// Units: (name, [kg, m, s, rad] exponents).
@@ -326,22 +300,13 @@ impl Dependencies {
                 .map(|(i, _)| i)
                 .collect()
         };
-        let param = |v: &Var| v.causality == Causality::Parameter;
         let input = |v: &Var| v.causality == Causality::Input;
-        let named = |v: &Var, l: &[&str]| l.contains(&v.name.as_str());
+        let acts = |v: &Var, f: fn(Acts) -> bool| v.acts.is_some_and(f);
         Dependencies {
             inputs: pick(&|v| input(v)),
-            contact: pick(&|v| {
-                input(v)
-                    || (param(v) && !named(v, NO_OUTPUT_DEPENDS_ON) && !named(v, WEAR_PARAMETERS))
-            }),
-            contact_grid: pick(&|v| {
-                input(v)
-                    || (param(v)
-                        && !named(v, NO_OUTPUT_DEPENDS_ON)
-                        && (!named(v, WEAR_PARAMETERS) || named(v, GRID_PARAMETERS)))
-            }),
-            grid: pick(&|v| param(v) && named(v, GRID_PARAMETERS)),
+            contact: pick(&|v| input(v) || acts(v, Acts::contact)),
+            contact_grid: pick(&|v| input(v) || acts(v, |a| a.contact() || a.grid())),
+            grid: pick(&|v| acts(v, Acts::grid)),
             none: Vec::new(),
         }
     }
@@ -563,17 +528,20 @@ mod tests {
     #[test]
     fn model_structure_by_dependence() {
         let vars = variables();
-        for n in WEAR_PARAMETERS
-            .iter()
-            .chain(GRID_PARAMETERS)
-            .chain(NO_OUTPUT_DEPENDS_ON)
-        {
-            assert!(
-                vars.iter()
-                    .any(|v| v.name == *n && v.causality == Causality::Parameter),
-                "{n}"
-            );
-        }
+        let acting = |f: fn(Acts) -> bool| -> Vec<String> {
+            vars.iter()
+                .filter(|v| v.acts.is_some_and(f))
+                .map(|v| v.name.clone())
+                .collect()
+        };
+        let wear = acting(|a| a == Acts::Wear);
+        // every parameter acts on something, and only parameters do
+        assert!(
+            vars.iter()
+                .all(|v| v.acts.is_some() == (v.causality == Causality::Parameter))
+        );
+        assert_eq!(acting(|a| a == Acts::Nothing), ["maxPenetration"]);
+        assert!(wear.contains(&"wearLaw".to_string()) && wear.contains(&"density".to_string()));
         let xml = model_description();
         let ms = &xml[xml.find("<ModelStructure>").unwrap()..];
         let (outputs, initial) = ms.split_once("<InitialUnknowns>").unwrap();
@@ -649,16 +617,22 @@ mod tests {
         }
         let fz = deps_of(&initial, "left.Fz");
         assert!(fz.contains(&"gauge".to_string()) && fz.contains(&"speed".to_string()));
-        assert!(
-            !fz.iter()
-                .any(|d| WEAR_PARAMETERS.contains(&d.as_str()) || d == "maxPenetration")
-        );
+        assert!(!fz.iter().any(|d| wear.contains(d) || d == "maxPenetration"));
         let slip = deps_of(&initial, "left.rigidSlipLong[1]");
         assert!(
             slip.contains(&"wearGridFrom".to_string()) && !slip.contains(&"wearLaw".to_string())
         );
         assert!(deps_of(&initial, "left.wearDepth[1]").is_empty());
-        let grid: Vec<String> = GRID_PARAMETERS.iter().map(|s| s.to_string()).collect();
+        let grid = acting(Acts::grid);
+        assert_eq!(
+            grid,
+            [
+                "wheelProfile",
+                "wheelProfileRight",
+                "wearGridFrom",
+                "wearGridTo"
+            ]
+        );
         assert_eq!(deps_of(&initial, "wearGridRight[5]"), grid);
         assert_eq!(deps_of(&initial, "left.wornProfileY[5]"), grid);
         assert!(

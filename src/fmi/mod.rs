@@ -18,7 +18,6 @@ pub mod config;
 pub mod description;
 pub mod export;
 pub(crate) mod fmu_state;
-pub mod host;
 pub mod instance;
 pub mod si;
 pub mod types;

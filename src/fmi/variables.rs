@@ -168,6 +168,36 @@ pub struct Var {
     pub description: String,
     /// What it depends on, if it is an unknown.
     pub dependence: Dependence,
+    /// What it acts on, if it is a parameter.
+    pub acts: Option<Acts>,
+}
+
+/// What a parameter acts on: which unknowns depend on it initially (the ModelStructure's
+/// InitialUnknowns, [`super::description::Dependencies`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Acts {
+    /// The contact: every evaluated output.
+    Contact,
+    /// The contact and the wear grid's placement on the wheel (the wheel profiles).
+    ContactAndGrid,
+    /// The wear grid's placement only (its ends on the profile).
+    Grid,
+    /// The wear model only: at the start the contact runs on the unworn wheels whatever it is;
+    /// only a later profile update makes the contact depend on it.
+    Wear,
+    /// Nothing: it refuses states, but does not change an accepted one (`maxPenetration`).
+    Nothing,
+}
+
+impl Acts {
+    /// Whether the evaluated outputs depend on it initially.
+    pub fn contact(self) -> bool {
+        matches!(self, Acts::Contact | Acts::ContactAndGrid)
+    }
+    /// Whether the wear grid's placement depends on it.
+    pub fn grid(self) -> bool {
+        matches!(self, Acts::ContactAndGrid | Acts::Grid)
+    }
 }
 
 /// A Real parameter: a field of [`Parameters`].
@@ -176,6 +206,8 @@ pub struct RealParam {
     pub name: &'static str,
     /// Value reference.
     pub vr: u32,
+    /// What it acts on (its outputs' initial dependencies follow from it).
+    pub acts: Acts,
     /// Unit.
     pub unit: &'static str,
     /// Valid range (inclusive).
@@ -194,6 +226,8 @@ pub struct IntParam {
     pub name: &'static str,
     /// Value reference.
     pub vr: u32,
+    /// What it acts on (its outputs' initial dependencies follow from it).
+    pub acts: Acts,
     /// `Some` for an Enumeration.
     pub kind: Option<EnumKind>,
     /// Valid range of an Integer (Enumerations: 1…items).
@@ -212,6 +246,8 @@ pub struct StrParam {
     pub name: &'static str,
     /// Value reference.
     pub vr: u32,
+    /// What it acts on (its outputs' initial dependencies follow from it).
+    pub acts: Acts,
     /// Description.
     pub description: &'static str,
     /// Read the field.
@@ -248,6 +284,9 @@ pub struct WheelsetOutput {
     pub vr: u32,
     /// Unit.
     pub unit: &'static str,
+    /// Documented range (min, max): an evaluation or step that takes the output outside it is
+    /// refused (the state lies beyond the model's validity).
+    pub range: (f64, f64),
     /// Description.
     pub description: &'static str,
     /// Read it.
@@ -262,6 +301,9 @@ pub struct WheelOutput {
     pub q: u32,
     /// Unit.
     pub unit: &'static str,
+    /// Documented range (min, max): an evaluation or step that takes the output outside it is
+    /// refused (the state lies beyond the model's validity).
+    pub range: (f64, f64),
     /// Description.
     pub description: &'static str,
     /// Read it.
@@ -276,6 +318,9 @@ pub struct PatchOutput {
     pub q: u32,
     /// Unit.
     pub unit: &'static str,
+    /// Documented range (min, max): an evaluation or step that takes the output outside it is
+    /// refused (the state lies beyond the model's validity).
+    pub range: (f64, f64),
     /// Description.
     pub description: &'static str,
     /// Read it.
@@ -290,6 +335,9 @@ pub struct WheelWearOutput {
     pub q: u32,
     /// Unit.
     pub unit: &'static str,
+    /// Documented range (min, max): an evaluation or step that takes the output outside it is
+    /// refused (the state lies beyond the model's validity).
+    pub range: (f64, f64),
     /// Description.
     pub description: &'static str,
     /// Read it.
@@ -333,6 +381,9 @@ pub struct ArrayOutput {
     pub suffix: &'static str,
     /// Unit.
     pub unit: &'static str,
+    /// Documented range (min, max): an evaluation or step that takes the output outside it is
+    /// refused (the state lies beyond the model's validity).
+    pub range: (f64, f64),
     /// Description (of each element).
     pub description: &'static str,
     /// What it depends on.
@@ -395,6 +446,7 @@ pub const STR_PARAMS: &[StrParam] = &[
     StrParam {
         name: "wheelProfile",
         vr: 4001,
+        acts: Acts::ContactAndGrid,
         description: "Wheel profile (left; the right too when wheelProfileRight is empty): a built-in name (LMA, S1002), a file in the FMU's resources/ folder, or an absolute path (text/CSV, Simpack .prw, MiniProf .whl/.ban)",
         get: |p| &p.wheel_profile,
         set: |p, v| p.wheel_profile = v,
@@ -402,6 +454,7 @@ pub const STR_PARAMS: &[StrParam] = &[
     StrParam {
         name: "railProfile",
         vr: 4002,
+        acts: Acts::Contact,
         description: "Rail profile (left; the right too when railProfileRight is empty), uncanted: a built-in name (CHN60, 60E1), a file in resources/, or an absolute path (text/CSV, Simpack .prr, MiniProf .ban)",
         get: |p| &p.rail_profile,
         set: |p, v| p.rail_profile = v,
@@ -409,6 +462,7 @@ pub const STR_PARAMS: &[StrParam] = &[
     StrParam {
         name: "wheelProfileRight",
         vr: 4003,
+        acts: Acts::ContactAndGrid,
         description: "Right wheel profile as wheelProfile; empty = the mirror image of the left one",
         get: |p| &p.wheel_profile_right,
         set: |p, v| p.wheel_profile_right = v,
@@ -416,6 +470,7 @@ pub const STR_PARAMS: &[StrParam] = &[
     StrParam {
         name: "railProfileRight",
         vr: 4004,
+        acts: Acts::Contact,
         description: "Right rail profile as railProfile; empty = the mirror image of the left one",
         get: |p| &p.rail_profile_right,
         set: |p, v| p.rail_profile_right = v,
@@ -427,6 +482,7 @@ pub const REAL_PARAMS: &[RealParam] = &[
     RealParam {
         name: "nominalRadius",
         vr: 1,
+        acts: Acts::Contact,
         unit: "m",
         range: (0.1, 1.0),
         description: "Nominal rolling radius r0 at the wheel profile's origin (CRH2: 0.43 m, 860 mm new wheels)",
@@ -436,6 +492,7 @@ pub const REAL_PARAMS: &[RealParam] = &[
     RealParam {
         name: "flangeBackSpacing",
         vr: 2,
+        acts: Acts::Contact,
         unit: "m",
         range: (0.4, 2.4),
         description: "Distance between the back faces of the two wheels (LMA/CRH: 1.353 m, S1002 benchmark: 1.360 m)",
@@ -445,6 +502,7 @@ pub const REAL_PARAMS: &[RealParam] = &[
     RealParam {
         name: "gauge",
         vr: 3,
+        acts: Acts::Contact,
         unit: "m",
         range: (0.5, 2.5),
         description: "Track gauge between the rails' gauge points",
@@ -454,6 +512,7 @@ pub const REAL_PARAMS: &[RealParam] = &[
     RealParam {
         name: "gaugeMeasuringDepth",
         vr: 4,
+        acts: Acts::Contact,
         unit: "m",
         range: (0.0, 0.04),
         description: "Depth below the top of the rail at which the gauge is measured (China 0.016 m, Europe 0.014 m)",
@@ -463,6 +522,7 @@ pub const REAL_PARAMS: &[RealParam] = &[
     RealParam {
         name: "railCant",
         vr: 5,
+        acts: Acts::Contact,
         unit: "1",
         range: (-0.2, 0.2),
         description: "Rail inclination as a tangent (1:40 = 0.025), the top tilting toward the track centre; 0 for an already canted rail file",
@@ -472,6 +532,7 @@ pub const REAL_PARAMS: &[RealParam] = &[
     RealParam {
         name: "profileOriginOffset",
         vr: 6,
+        acts: Acts::Contact,
         unit: "m",
         range: (0.0, 0.2),
         description: "Lateral distance from a wheel's back face to its profile origin, the nominal rolling circle (LMA, S1002: 0.07 m)",
@@ -481,6 +542,7 @@ pub const REAL_PARAMS: &[RealParam] = &[
     RealParam {
         name: "youngsModulus",
         vr: 7,
+        acts: Acts::Contact,
         unit: "Pa",
         range: (1e9, 1e12),
         description: "Young's modulus E of wheel and rail",
@@ -490,6 +552,7 @@ pub const REAL_PARAMS: &[RealParam] = &[
     RealParam {
         name: "poissonRatio",
         vr: 8,
+        acts: Acts::Contact,
         unit: "1",
         range: (0.0, 0.49),
         description: "Poisson's ratio of wheel and rail",
@@ -499,6 +562,7 @@ pub const REAL_PARAMS: &[RealParam] = &[
     RealParam {
         name: "density",
         vr: 9,
+        acts: Acts::Wear,
         unit: "kg/m3",
         range: (1000.0, 20000.0),
         description: "Density of the wheel material: converts the Tγ/A wear laws' mass loss into depth, and the worn depth into the worn mass S.wornMass",
@@ -508,6 +572,7 @@ pub const REAL_PARAMS: &[RealParam] = &[
     RealParam {
         name: "creepReduction",
         vr: 10,
+        acts: Acts::Contact,
         unit: "1",
         range: (0.01, 1.0),
         description: "Factor on Kalker's creep coefficients (1 = none; 0.3–0.7 for real, contaminated surfaces)",
@@ -517,6 +582,7 @@ pub const REAL_PARAMS: &[RealParam] = &[
     RealParam {
         name: "maxPenetration",
         vr: 11,
+        acts: Acts::Nothing,
         unit: "m",
         range: (1e-5, 0.05),
         description: "Largest normal interpenetration of wheel and rail accepted at a patch; beyond it the pose is refused as not a contact state (derailed, or a wrong ws.z)",
@@ -526,6 +592,7 @@ pub const REAL_PARAMS: &[RealParam] = &[
     RealParam {
         name: "kpEpsilon",
         vr: 12,
+        acts: Acts::Contact,
         unit: "1",
         range: (0.1, 1.0),
         description: "Kik-Piotrowski's constant virtual-penetration reduction factor (contactModel = KP; RNHM replaces it by its geometry-dependent factor)",
@@ -535,6 +602,7 @@ pub const REAL_PARAMS: &[RealParam] = &[
     RealParam {
         name: "hardness",
         vr: 13,
+        acts: Acts::Wear,
         unit: "Pa",
         range: (1e8, 1e10),
         description: "Hardness H of the wheel material for the Archard wear law: depth K·p·s_slid/H (wheel steel ≈ 290 HB ≈ 2.8 GPa; an assumption)",
@@ -544,6 +612,7 @@ pub const REAL_PARAMS: &[RealParam] = &[
     RealParam {
         name: "wearScale",
         vr: 14,
+        acts: Acts::Wear,
         unit: "1",
         range: (0.0, 1e9),
         description: "Factor on the wear increments, for accelerated wear simulation: a step of length h adds the wear of wearScale × the revolutions turned in h (1 = physical; 0 = no wear accumulates)",
@@ -553,6 +622,7 @@ pub const REAL_PARAMS: &[RealParam] = &[
     RealParam {
         name: "wearGridFrom",
         vr: 15,
+        acts: Acts::Grid,
         unit: "m",
         range: (-0.1, 0.1),
         description: "Flange-side end of the wear grid: the lateral profile coordinate y_p of its first point on each (unworn) wheel profile, clamped to the profile (the default −0.06 m lies past the flange top of LMA and S1002)",
@@ -562,6 +632,7 @@ pub const REAL_PARAMS: &[RealParam] = &[
     RealParam {
         name: "wearGridTo",
         vr: 16,
+        acts: Acts::Grid,
         unit: "m",
         range: (-0.1, 0.1),
         description: "Field-side end of the wear grid: the lateral profile coordinate y_p of its last point, clamped to the profile; the points lie uniform in arc length between the two ends",
@@ -571,6 +642,7 @@ pub const REAL_PARAMS: &[RealParam] = &[
     RealParam {
         name: "profileUpdateDistance",
         vr: 17,
+        acts: Acts::Wear,
         unit: "m",
         range: (1.0, 1e12),
         description: "profileUpdate = distance: the distance rolled (the sum of |speed|·h) between two profile updates",
@@ -580,6 +652,7 @@ pub const REAL_PARAMS: &[RealParam] = &[
     RealParam {
         name: "profileUpdateDepth",
         vr: 18,
+        acts: Acts::Wear,
         unit: "m",
         range: (1e-7, 0.01),
         description: "profileUpdate = depth: the wear depth added since the last update at any grid point of either wheel that triggers an update",
@@ -589,6 +662,7 @@ pub const REAL_PARAMS: &[RealParam] = &[
     RealParam {
         name: "wearSmoothing",
         vr: 19,
+        acts: Acts::Wear,
         unit: "m",
         range: (0.0, 0.05),
         description: "Standard deviation σ of the Gaussian with which the accumulated depth is smoothed along the profile (arc length) when a profile update applies it (0 = none)",
@@ -598,6 +672,7 @@ pub const REAL_PARAMS: &[RealParam] = &[
     RealParam {
         name: "loadTolerance",
         vr: 20,
+        acts: Acts::Contact,
         unit: "1",
         range: (1e-12, 1e-3),
         description: "Relative tolerance of the prescribed-load solves: on each wheel's vertical force against its load and on the creep forces' vertical parts; the pose is solved to 10 mm × this (1e-5 mm at the default 1e-6: the forces then lie within 0.03 N of Fx, Fy and 2e-6 of the load in Fz of the tight solution)",
@@ -611,6 +686,7 @@ pub const INT_PARAMS: &[IntParam] = &[
     IntParam {
         name: "contactModel",
         vr: 3101,
+        acts: Acts::Contact,
         kind: Some(EnumKind::ContactModel),
         range: (1, 1),
         description: "Normal contact model",
@@ -620,6 +696,7 @@ pub const INT_PARAMS: &[IntParam] = &[
     IntParam {
         name: "rigidSlip",
         vr: 3102,
+        acts: Acts::Contact,
         kind: Some(EnumKind::RigidSlip),
         range: (1, 1),
         description: "Rigid slip in the patch: on the tangent plane, or on the curved contact surface",
@@ -629,6 +706,7 @@ pub const INT_PARAMS: &[IntParam] = &[
     IntParam {
         name: "normalMode",
         vr: 3103,
+        acts: Acts::Contact,
         kind: Some(EnumKind::NormalMode),
         range: (1, 1),
         description: "Normal problem: forces from the pose, or quasi-static with prescribed wheel loads",
@@ -638,6 +716,7 @@ pub const INT_PARAMS: &[IntParam] = &[
     IntParam {
         name: "omegaMode",
         vr: 3104,
+        acts: Acts::Contact,
         kind: Some(EnumKind::OmegaMode),
         range: (1, 1),
         description: "Angular velocity of the wheelset: the input ws.omega, or solved for free rolling",
@@ -647,6 +726,7 @@ pub const INT_PARAMS: &[IntParam] = &[
     IntParam {
         name: "tractionBound",
         vr: 3105,
+        acts: Acts::Contact,
         kind: Some(EnumKind::TractionBound),
         range: (1, 1),
         description: "Traction bound μ·p(x, y) of FASTSIM on a Hertz patch: the Hertz (elliptic) pressure or FASTSIM's classic parabolic one",
@@ -656,6 +736,7 @@ pub const INT_PARAMS: &[IntParam] = &[
     IntParam {
         name: "wearLaw",
         vr: 3106,
+        acts: Acts::Wear,
         kind: Some(EnumKind::WearLaw),
         range: (1, 1),
         description: "Local wear law",
@@ -665,6 +746,7 @@ pub const INT_PARAMS: &[IntParam] = &[
     IntParam {
         name: "wearDistance",
         vr: 3107,
+        acts: Acts::Wear,
         kind: Some(EnumKind::WearDistance),
         range: (1, 1),
         description: "Distance reading of the Tγ/A wear laws (Yang, USFD): k multiplies the distance rolled or the distance slid (Archard always uses the distance slid)",
@@ -674,6 +756,7 @@ pub const INT_PARAMS: &[IntParam] = &[
     IntParam {
         name: "wearSlip",
         vr: 3108,
+        acts: Acts::Wear,
         kind: Some(EnumKind::WearSlip),
         range: (1, 1),
         description: "Slip in the wear index pγ = |traction|·|slip|: the tangential model's actual slip (strip theory or FASTSIM) or the rigid slip",
@@ -683,6 +766,7 @@ pub const INT_PARAMS: &[IntParam] = &[
     IntParam {
         name: "usfdPolicy",
         vr: 3109,
+        acts: Acts::Wear,
         kind: Some(EnumKind::UsfdPolicy),
         range: (1, 1),
         description: "The USFD law at Tγ/A = 77.2 N/mm² (wearLaw = USFD)",
@@ -692,6 +776,7 @@ pub const INT_PARAMS: &[IntParam] = &[
     IntParam {
         name: "profileUpdate",
         vr: 3110,
+        acts: Acts::Wear,
         kind: Some(EnumKind::ProfileUpdate),
         range: (1, 1),
         description: "Profile update: when the accumulated wear, smoothed by wearSmoothing, is applied to the wheel profiles (always from the unworn profiles and the total depth)",
@@ -701,6 +786,7 @@ pub const INT_PARAMS: &[IntParam] = &[
     IntParam {
         name: "tangentialModel",
         vr: 3111,
+        acts: Acts::Contact,
         kind: Some(EnumKind::TangentialModel),
         range: (1, 1),
         description: "Tangential contact model: strip theory in closed form (frictional work and wear independent of the element grid), or FASTSIM on the grid",
@@ -710,6 +796,7 @@ pub const INT_PARAMS: &[IntParam] = &[
     IntParam {
         name: "strips",
         vr: 3001,
+        acts: Acts::Contact,
         kind: None,
         range: (2, 400),
         description: "Patch grid: lateral strips per patch (the strip theory solves each in closed form; the normal patch, FASTSIM and the wear mapping use them)",
@@ -722,6 +809,7 @@ pub const INT_PARAMS: &[IntParam] = &[
     IntParam {
         name: "elements",
         vr: 3002,
+        acts: Acts::Contact,
         kind: None,
         range: (2, 400),
         description: "Patch grid: elements per strip along the rolling direction (the normal pressure and FASTSIM; the strip theory needs none)",
@@ -1003,6 +1091,7 @@ pub const WHEELSET_OUTPUTS: &[WheelsetOutput] = &[
         name: "solved.z",
         vr: 201,
         unit: "m",
+        range: POSE_RANGE,
         description: "The wheelset's z used: ws.z in penetration mode, solved in prescribedLoad",
         get: |r| r.solved_z,
     },
@@ -1010,6 +1099,7 @@ pub const WHEELSET_OUTPUTS: &[WheelsetOutput] = &[
         name: "solved.roll",
         vr: 202,
         unit: "rad",
+        range: POSE_RANGE,
         description: "The wheelset's roll used: ws.roll in penetration mode, solved in prescribedLoad",
         get: |r| r.solved_roll,
     },
@@ -1017,6 +1107,7 @@ pub const WHEELSET_OUTPUTS: &[WheelsetOutput] = &[
         name: "solved.omega",
         vr: 203,
         unit: "rad/s",
+        range: OMEGA_RANGE,
         description: "The angular velocity used: ws.omega, or solved for free rolling",
         get: |r| r.solved_omega,
     },
@@ -1028,6 +1119,7 @@ pub const WHEEL_OUTPUTS: &[WheelOutput] = &[
         suffix: "Fx",
         q: 0,
         unit: "N",
+        range: FORCE_RANGE,
         description: "total force of the rail on the wheelset, x (track frame)",
         get: |w| w.force[0],
     },
@@ -1035,6 +1127,7 @@ pub const WHEEL_OUTPUTS: &[WheelOutput] = &[
         suffix: "Fy",
         q: 1,
         unit: "N",
+        range: FORCE_RANGE,
         description: "total force of the rail on the wheelset, y (track frame, to the left)",
         get: |w| w.force[1],
     },
@@ -1042,6 +1135,7 @@ pub const WHEEL_OUTPUTS: &[WheelOutput] = &[
         suffix: "Fz",
         q: 2,
         unit: "N",
+        range: FORCE_RANGE,
         description: "total force of the rail on the wheelset, z (track frame, up): the wheel's vertical load",
         get: |w| w.force[2],
     },
@@ -1049,6 +1143,7 @@ pub const WHEEL_OUTPUTS: &[WheelOutput] = &[
         suffix: "Mx",
         q: 3,
         unit: "N.m",
+        range: MOMENT_RANGE,
         description: "moment of the rail's forces about the wheelset centre, x (track frame)",
         get: |w| w.moment[0],
     },
@@ -1056,6 +1151,7 @@ pub const WHEEL_OUTPUTS: &[WheelOutput] = &[
         suffix: "My",
         q: 4,
         unit: "N.m",
+        range: MOMENT_RANGE,
         description: "moment of the rail's forces about the wheelset centre, y (track frame)",
         get: |w| w.moment[1],
     },
@@ -1063,6 +1159,7 @@ pub const WHEEL_OUTPUTS: &[WheelOutput] = &[
         suffix: "Mz",
         q: 5,
         unit: "N.m",
+        range: MOMENT_RANGE,
         description: "moment of the rail's forces about the wheelset centre, z (track frame)",
         get: |w| w.moment[2],
     },
@@ -1070,6 +1167,7 @@ pub const WHEEL_OUTPUTS: &[WheelOutput] = &[
         suffix: "N",
         q: 6,
         unit: "N",
+        range: LOAD_RANGE,
         description: "sum of the patches' normal forces",
         get: |w| w.normal,
     },
@@ -1077,6 +1175,7 @@ pub const WHEEL_OUTPUTS: &[WheelOutput] = &[
         suffix: "area",
         q: 7,
         unit: "m2",
+        range: AREA_RANGE,
         description: "sum of the patches' contact areas",
         get: |w| w.area,
     },
@@ -1084,6 +1183,7 @@ pub const WHEEL_OUTPUTS: &[WheelOutput] = &[
         suffix: "pmax",
         q: 8,
         unit: "Pa",
+        range: PRESSURE_RANGE,
         description: "largest maximum contact pressure of the patches",
         get: |w| w.pmax,
     },
@@ -1091,6 +1191,7 @@ pub const WHEEL_OUTPUTS: &[WheelOutput] = &[
         suffix: "Tgamma",
         q: 9,
         unit: "N",
+        range: LOAD_RANGE,
         description: "sum of the patches' Tγ (the integral of |traction|·|slip|, the wear number)",
         get: |w| w.t_gamma,
     },
@@ -1102,6 +1203,7 @@ pub const PATCH_OUTPUTS: &[PatchOutput] = &[
         suffix: "N",
         q: 0,
         unit: "N",
+        range: LOAD_RANGE,
         description: "normal force",
         get: |p| p.normal,
     },
@@ -1109,6 +1211,7 @@ pub const PATCH_OUTPUTS: &[PatchOutput] = &[
         suffix: "Tlong",
         q: 1,
         unit: "N",
+        range: FORCE_RANGE,
         description: "longitudinal creep force of the rail on the wheel (contact frame, along the track)",
         get: |p| p.t_long,
     },
@@ -1116,6 +1219,7 @@ pub const PATCH_OUTPUTS: &[PatchOutput] = &[
         suffix: "Tlat",
         q: 2,
         unit: "N",
+        range: FORCE_RANGE,
         description: "lateral creep force of the rail on the wheel (contact frame, in the contact plane toward the wheel's field side)",
         get: |p| p.t_lat,
     },
@@ -1123,6 +1227,7 @@ pub const PATCH_OUTPUTS: &[PatchOutput] = &[
         suffix: "Mspin",
         q: 3,
         unit: "N.m",
+        range: MOMENT_RANGE,
         description: "spin moment about the contact normal",
         get: |p| p.m_spin,
     },
@@ -1130,6 +1235,7 @@ pub const PATCH_OUTPUTS: &[PatchOutput] = &[
         suffix: "creepLong",
         q: 4,
         unit: "1",
+        range: CREEP_RANGE,
         description: "longitudinal creepage ξ = (V − ω·r)/V for pure rolling kinematics",
         get: |p| p.creep_long,
     },
@@ -1137,6 +1243,7 @@ pub const PATCH_OUTPUTS: &[PatchOutput] = &[
         suffix: "creepLat",
         q: 5,
         unit: "1",
+        range: CREEP_RANGE,
         description: "lateral creepage η (contact frame; KP and RNHM: along the pressure-weighted normal)",
         get: |p| p.creep_lat,
     },
@@ -1144,6 +1251,7 @@ pub const PATCH_OUTPUTS: &[PatchOutput] = &[
         suffix: "creepSpin",
         q: 6,
         unit: "1/m",
+        range: CREEP_RANGE,
         description: "spin creepage φ (KP and RNHM: about the pressure-weighted normal, continuous where the initial contact point jumps)",
         get: |p| p.creep_spin,
     },
@@ -1151,6 +1259,7 @@ pub const PATCH_OUTPUTS: &[PatchOutput] = &[
         suffix: "contactAngle",
         q: 7,
         unit: "rad",
+        range: ANGLE_RANGE,
         description: "contact angle δ, positive when the normal force on the wheel points toward the track centre",
         get: |p| p.contact_angle,
     },
@@ -1158,6 +1267,7 @@ pub const PATCH_OUTPUTS: &[PatchOutput] = &[
         suffix: "rollingRadius",
         q: 8,
         unit: "m",
+        range: RADIUS_RANGE,
         description: "rolling radius (axle to the wheel's contact point)",
         get: |p| p.rolling_radius,
     },
@@ -1165,6 +1275,7 @@ pub const PATCH_OUTPUTS: &[PatchOutput] = &[
         suffix: "yWheel",
         q: 9,
         unit: "m",
+        range: PROFILE_Y_RANGE,
         description: "contact point on the wheel profile, lateral profile coordinate (0 at the nominal rolling circle, positive toward the field side)",
         get: |p| p.y_wheel,
     },
@@ -1172,6 +1283,7 @@ pub const PATCH_OUTPUTS: &[PatchOutput] = &[
         suffix: "yRail",
         q: 10,
         unit: "m",
+        range: PROFILE_Y_RANGE,
         description: "contact point on the rail profile, lateral profile coordinate (0 at the crown centre, positive toward the field side, uncanted)",
         get: |p| p.y_rail,
     },
@@ -1179,6 +1291,7 @@ pub const PATCH_OUTPUTS: &[PatchOutput] = &[
         suffix: "yTrack",
         q: 11,
         unit: "m",
+        range: TRACK_Y_RANGE,
         description: "contact point on the rail, track frame y (to the left)",
         get: |p| p.pos_track[1],
     },
@@ -1186,6 +1299,7 @@ pub const PATCH_OUTPUTS: &[PatchOutput] = &[
         suffix: "zTrack",
         q: 12,
         unit: "m",
+        range: TRACK_XZ_RANGE,
         description: "contact point on the rail, track frame z (up; 0 at the top of the nominal rail)",
         get: |p| p.pos_track[2],
     },
@@ -1193,6 +1307,7 @@ pub const PATCH_OUTPUTS: &[PatchOutput] = &[
         suffix: "area",
         q: 13,
         unit: "m2",
+        range: AREA_RANGE,
         description: "contact area",
         get: |p| p.area,
     },
@@ -1200,6 +1315,7 @@ pub const PATCH_OUTPUTS: &[PatchOutput] = &[
         suffix: "pmax",
         q: 14,
         unit: "Pa",
+        range: PRESSURE_RANGE,
         description: "maximum contact pressure",
         get: |p| p.pmax,
     },
@@ -1207,6 +1323,7 @@ pub const PATCH_OUTPUTS: &[PatchOutput] = &[
         suffix: "xTrack",
         q: 15,
         unit: "m",
+        range: TRACK_XZ_RANGE,
         description: "contact point on the rail, track frame x: the longitudinal lead of the contact point (nonzero with yaw)",
         get: |p| p.pos_track[0],
     },
@@ -1214,6 +1331,7 @@ pub const PATCH_OUTPUTS: &[PatchOutput] = &[
         suffix: "Fx",
         q: 16,
         unit: "N",
+        range: FORCE_RANGE,
         description: "force of the rail on the wheelset at this patch, track frame x (the rail carries its opposite at the patch's rail point)",
         get: |p| p.force[0],
     },
@@ -1221,6 +1339,7 @@ pub const PATCH_OUTPUTS: &[PatchOutput] = &[
         suffix: "Fy",
         q: 17,
         unit: "N",
+        range: FORCE_RANGE,
         description: "force of the rail on the wheelset at this patch, track frame y",
         get: |p| p.force[1],
     },
@@ -1228,6 +1347,7 @@ pub const PATCH_OUTPUTS: &[PatchOutput] = &[
         suffix: "Fz",
         q: 18,
         unit: "N",
+        range: FORCE_RANGE,
         description: "force of the rail on the wheelset at this patch, track frame z",
         get: |p| p.force[2],
     },
@@ -1235,6 +1355,7 @@ pub const PATCH_OUTPUTS: &[PatchOutput] = &[
         suffix: "Tgamma",
         q: 19,
         unit: "N",
+        range: LOAD_RANGE,
         description: "Tγ of the patch: the integral of |traction|·|slip|",
         get: |p| p.t_gamma,
     },
@@ -1242,6 +1363,7 @@ pub const PATCH_OUTPUTS: &[PatchOutput] = &[
         suffix: "adhesion",
         q: 20,
         unit: "1",
+        range: ADHESION_RANGE,
         description: "fraction of the patch area in adhesion",
         get: |p| p.adhesion,
     },
@@ -1249,6 +1371,7 @@ pub const PATCH_OUTPUTS: &[PatchOutput] = &[
         suffix: "semiAxisA",
         q: 21,
         unit: "m",
+        range: SEMI_AXIS_RANGE,
         description: "semi-axis of the (equivalent) contact ellipse along the rolling direction",
         get: |p| p.semi_axis_a,
     },
@@ -1256,6 +1379,7 @@ pub const PATCH_OUTPUTS: &[PatchOutput] = &[
         suffix: "semiAxisB",
         q: 22,
         unit: "m",
+        range: SEMI_AXIS_RANGE,
         description: "semi-axis of the (equivalent) contact ellipse across",
         get: |p| p.semi_axis_b,
     },
@@ -1263,6 +1387,7 @@ pub const PATCH_OUTPUTS: &[PatchOutput] = &[
         suffix: "penetration",
         q: 23,
         unit: "m",
+        range: PENETRATION_RANGE,
         description: "normal approach (interpenetration of the undeformed bodies) at the patch",
         get: |p| p.penetration,
     },
@@ -1270,6 +1395,7 @@ pub const PATCH_OUTPUTS: &[PatchOutput] = &[
         suffix: "yWheelMin",
         q: 24,
         unit: "m",
+        range: PROFILE_Y_RANGE,
         description: "lateral extent of the patch on the wheel profile: the smallest lateral profile coordinate y_p its strips cover (on the unworn profile, where the wear grid lies)",
         get: |p| p.y_wheel_range[0],
     },
@@ -1277,6 +1403,7 @@ pub const PATCH_OUTPUTS: &[PatchOutput] = &[
         suffix: "yWheelMax",
         q: 25,
         unit: "m",
+        range: PROFILE_Y_RANGE,
         description: "lateral extent of the patch on the wheel profile: the largest lateral profile coordinate y_p its strips cover",
         get: |p| p.y_wheel_range[1],
     },
@@ -1288,6 +1415,7 @@ pub const WHEEL_WEAR_OUTPUTS: &[WheelWearOutput] = &[
         suffix: "wearDepthMax",
         q: 10,
         unit: "m",
+        range: WEAR_DEPTH_RANGE,
         description: "largest accumulated wear depth on the wear grid (the largest S.wearDepth[i])",
         get: |w| w.max_depth,
     },
@@ -1295,6 +1423,7 @@ pub const WHEEL_WEAR_OUTPUTS: &[WheelWearOutput] = &[
         suffix: "wornArea",
         q: 11,
         unit: "m2",
+        range: AREA_RANGE,
         description: "worn cross-section of the wheel profile: the integral of the accumulated depth along the profile, ∫ δ ds (trapezoid over the grid spacing)",
         get: |w| w.worn_area,
     },
@@ -1302,6 +1431,7 @@ pub const WHEEL_WEAR_OUTPUTS: &[WheelWearOutput] = &[
         suffix: "wornMass",
         q: 12,
         unit: "kg",
+        range: MASS_RANGE,
         description: "worn mass of the whole wheel (the ring of the worn section): density × ∫ δ · 2π r ds, r the wheel radius at each grid point",
         get: |w| w.worn_mass,
     },
@@ -1313,6 +1443,7 @@ pub const WEAR_ARRAYS: &[ArrayOutput] = &[
         array: WearArray::Increment,
         suffix: "wearIncrement",
         unit: "m",
+        range: WEAR_DEPTH_RANGE,
         description: "wear depth added by the last fmi2DoStep, normal to the profile: the depth per wheel revolution × |solved.omega|·h/2π × wearScale (= V·h/(2πr) revolutions at pure rolling)",
         dependence: Dependence::Steps,
     },
@@ -1320,6 +1451,7 @@ pub const WEAR_ARRAYS: &[ArrayOutput] = &[
         array: WearArray::Depth,
         suffix: "wearDepth",
         unit: "m",
+        range: WEAR_DEPTH_RANGE,
         description: "wear depth accumulated since the start, normal to the unworn profile; part of the FMU state",
         dependence: Dependence::Steps,
     },
@@ -1327,6 +1459,7 @@ pub const WEAR_ARRAYS: &[ArrayOutput] = &[
         array: WearArray::ProfileY,
         suffix: "wornProfileY",
         unit: "m",
+        range: PROFILE_Y_RANGE,
         description: "worn profile, lateral coordinate y_p: the unworn profile's grid point moved inward along its normal by the accumulated depth (unsmoothed)",
         dependence: Dependence::StepsFromGrid,
     },
@@ -1334,6 +1467,7 @@ pub const WEAR_ARRAYS: &[ArrayOutput] = &[
         array: WearArray::ProfileZ,
         suffix: "wornProfileZ",
         unit: "m",
+        range: PROFILE_Z_RANGE,
         description: "worn profile, coordinate z_p (radially outward, 0 at the nominal rolling circle): the unworn grid point moved inward along its normal by the accumulated depth",
         dependence: Dependence::StepsFromGrid,
     },
@@ -1341,6 +1475,7 @@ pub const WEAR_ARRAYS: &[ArrayOutput] = &[
         array: WearArray::RigidSlip,
         suffix: "rigidSlipLong",
         unit: "1",
+        range: CREEP_RANGE,
         description: "longitudinal rigid slip on the contact trace at the grid point (rigidSlip = plane: ξ − (y − y_c)·φ at the point's lateral position y in the patch; curved: plus ω·cos δ·Δz/V, interpolated between the patch strips); 0 outside the patches",
         dependence: Dependence::InputsAndGrid,
     },
@@ -1359,6 +1494,7 @@ fn real_param_var(p: &RealParam, defaults: &Parameters) -> Var {
         max: Some(p.range.1),
         description: p.description.to_string(),
         dependence: Dependence::Known,
+        acts: Some(p.acts),
     }
 }
 
@@ -1367,53 +1503,61 @@ pub const DISTANCE_RANGE: (f64, f64) = (-1e12, 1e12);
 /// The range of the wear depths and increments (m).
 pub const WEAR_DEPTH_RANGE: (f64, f64) = (0.0, 1.0);
 
-/// The documented range of an output (and of the wear grids), by its quantity (the name's last
-/// part): generous bounds of a physical wheel-rail contact state. An evaluation or step whose
-/// output leaves its range is refused (the state is beyond the model's validity: see
-/// `docs/fmu.md`, Limits), so the model description's min/max hold for every accepted state.
-pub fn output_range(name: &str) -> (f64, f64) {
-    let base = name.split('[').next().unwrap_or(name);
-    let q = base.rsplit('.').next().unwrap_or(base);
-    const FORCE: f64 = 1e9; // N: 10 000 × a wheel load
-    const CREEP: f64 = 1e6; // creepages at the regularised speed stay far below
-    const HALF_PI: f64 = std::f64::consts::FRAC_PI_2;
-    match q {
-        "Fx" | "Fy" | "Fz" | "Tlong" | "Tlat" => (-FORCE, FORCE),
-        "N" | "Tgamma" => (0.0, FORCE),
-        "Mx" | "My" | "Mz" | "Mspin" => (-FORCE, FORCE),
-        "creepLong" | "creepLat" | "creepSpin" | "rigidSlipLong" => (-CREEP, CREEP),
-        "contactAngle" => (-HALF_PI, HALF_PI),
-        "rollingRadius" => (0.0, 2.0),
-        "yWheel" | "yRail" | "yWheelMin" | "yWheelMax" | "wornProfileY" => (-0.5, 0.5),
-        "wearGrid" | "wearGridRight" => (-0.5, 0.5),
-        "wornProfileZ" => (-1.0, 1.0),
-        "yTrack" => (-5.0, 5.0),
-        "zTrack" | "xTrack" => (-1.0, 1.0),
-        "area" | "semiAxisA" | "semiAxisB" | "wornArea" => (0.0, 1.0),
-        "pmax" => (0.0, 1e12),
-        "adhesion" => (0.0, 1.0),
-        "penetration" => (0.0, 0.05),
-        "wearIncrement" | "wearDepth" | "wearDepthMax" => WEAR_DEPTH_RANGE,
-        "wornMass" => (0.0, 1e5),
-        "distance" => DISTANCE_RANGE,
-        "z" => (-0.1, 0.1),
-        "roll" => (-0.1, 0.1),
-        "omega" => (-2000.0, 2000.0),
-        "patches" => (0.0, 64.0),
-        "status" => (0.0, 65535.0),
-        "profileUpdates" => (0.0, i32::MAX as f64),
-        _ => (f64::NEG_INFINITY, f64::INFINITY),
-    }
-}
+// The documented ranges of the outputs: generous bounds of a physical wheel-rail contact state.
+// An evaluation or step whose output leaves its range is refused (the state is beyond the model's
+// validity: see `docs/fmu.md`, Limits), so the model description's min/max hold for every
+// accepted state. Each output row names its range.
+/// Forces (N): 10 000 × a wheel load.
+pub const FORCE_RANGE: (f64, f64) = (-1e9, 1e9);
+/// Moments (N·m).
+pub const MOMENT_RANGE: (f64, f64) = (-1e9, 1e9);
+/// Normal forces and Tγ (N).
+pub const LOAD_RANGE: (f64, f64) = (0.0, 1e9);
+/// Creepages and rigid slip (—): at the regularised speed they stay far below.
+pub const CREEP_RANGE: (f64, f64) = (-1e6, 1e6);
+/// Contact angles (rad).
+pub const ANGLE_RANGE: (f64, f64) = (-std::f64::consts::FRAC_PI_2, std::f64::consts::FRAC_PI_2);
+/// Rolling radii (m).
+pub const RADIUS_RANGE: (f64, f64) = (0.0, 2.0);
+/// Lateral profile coordinates (m), the wear grid's included.
+pub const PROFILE_Y_RANGE: (f64, f64) = (-0.5, 0.5);
+/// Vertical profile coordinates (m).
+pub const PROFILE_Z_RANGE: (f64, f64) = (-1.0, 1.0);
+/// Lateral positions in the track frame (m).
+pub const TRACK_Y_RANGE: (f64, f64) = (-5.0, 5.0);
+/// Longitudinal and vertical positions in the track frame (m).
+pub const TRACK_XZ_RANGE: (f64, f64) = (-1.0, 1.0);
+/// Areas (m²).
+pub const AREA_RANGE: (f64, f64) = (0.0, 1.0);
+/// Patch semi-axes (m).
+pub const SEMI_AXIS_RANGE: (f64, f64) = (0.0, 1.0);
+/// Pressures (Pa).
+pub const PRESSURE_RANGE: (f64, f64) = (0.0, 1e12);
+/// The adhesion share of a patch (—).
+pub const ADHESION_RANGE: (f64, f64) = (0.0, 1.0);
+/// Interpenetrations (m).
+pub const PENETRATION_RANGE: (f64, f64) = (0.0, 0.05);
+/// Worn masses (kg).
+pub const MASS_RANGE: (f64, f64) = (0.0, 1e5);
+/// The solved z and roll (m, rad).
+pub const POSE_RANGE: (f64, f64) = (-0.1, 0.1);
+/// The solved ω (rad/s).
+pub const OMEGA_RANGE: (f64, f64) = (-2000.0, 2000.0);
+/// The number of patches of a wheel.
+pub const PATCHES_RANGE: (f64, f64) = (0.0, 64.0);
+/// The status bitmask.
+pub const STATUS_RANGE: (f64, f64) = (0.0, 65535.0);
+/// The number of profile updates.
+pub const UPDATES_RANGE: (f64, f64) = (0.0, i32::MAX as f64);
 
 fn output(
     name: String,
     vr: u32,
     unit: &'static str,
+    (min, max): (f64, f64),
     description: String,
     dependence: Dependence,
 ) -> Var {
-    let (min, max) = output_range(&name);
     Var {
         name,
         vr,
@@ -1426,11 +1570,17 @@ fn output(
         max: Some(max),
         description,
         dependence,
+        acts: None,
     }
 }
 
-fn int_output(name: String, vr: u32, description: String, dependence: Dependence) -> Var {
-    let (min, max) = output_range(&name);
+fn int_output(
+    name: String,
+    vr: u32,
+    (min, max): (f64, f64),
+    description: String,
+    dependence: Dependence,
+) -> Var {
     Var {
         name,
         vr,
@@ -1443,6 +1593,7 @@ fn int_output(name: String, vr: u32, description: String, dependence: Dependence
         max: Some(max),
         description,
         dependence,
+        acts: None,
     }
 }
 
@@ -1471,6 +1622,7 @@ pub fn variables() -> Vec<Var> {
             max: None,
             description: p.description.to_string(),
             dependence: Dependence::Known,
+            acts: Some(p.acts),
         });
     }
     v.extend(REAL_PARAMS.iter().map(|p| real_param_var(p, &defaults)));
@@ -1499,6 +1651,7 @@ pub fn variables() -> Vec<Var> {
             max,
             description: p.description.to_string(),
             dependence: Dependence::Known,
+            acts: Some(p.acts),
         });
     }
     v.push(Var {
@@ -1513,6 +1666,7 @@ pub fn variables() -> Vec<Var> {
         max: Some(V_REG_MM_S * 1e-3),
         description: "Below this |speed| the creepages are divided by a regularised speed V_reg·(1 + (V/V_reg)²)/2 instead of |V| (C1-continuous, never below V_reg/2), so they stay finite at standstill".to_string(),
         dependence: Dependence::Known,
+        acts: None,
     });
     for (s, name) in GRID_NAMES.iter().enumerate() {
         let side = SIDES[s];
@@ -1525,13 +1679,14 @@ pub fn variables() -> Vec<Var> {
                 variability: Variability::Fixed,
                 unit: Some("m"),
                 start: None,
-                min: Some(output_range(name).0),
-                max: Some(output_range(name).1),
+                min: Some(PROFILE_Y_RANGE.0),
+                max: Some(PROFILE_Y_RANGE.1),
                 description: format!(
                     "The {side} wheel's wear grid: the lateral profile coordinate y_p of a point on the unworn {side} wheel profile, the points uniform in arc length from wearGridFrom to wearGridTo {}",
                     grid_point_text(i)
                 ),
                 dependence: Dependence::Grid,
+                acts: None,
             });
         }
     }
@@ -1548,12 +1703,14 @@ pub fn variables() -> Vec<Var> {
             max: Some(i.range.1),
             description: i.description.to_string(),
             dependence: Dependence::Known,
+            acts: None,
         });
     }
     v.push(output(
         "distance".to_string(),
         VR_DISTANCE,
         "m",
+        DISTANCE_RANGE,
         "Distance run since the start: the integral of speed over the communication steps (part of the FMU state)".to_string(),
         Dependence::Steps,
     ));
@@ -1562,6 +1719,7 @@ pub fn variables() -> Vec<Var> {
             o.name.to_string(),
             o.vr,
             o.unit,
+            o.range,
             o.description.to_string(),
             Dependence::Inputs,
         ));
@@ -1572,6 +1730,7 @@ pub fn variables() -> Vec<Var> {
                 format!("{side}.{}", o.suffix),
                 wheel_vr(s, o.q),
                 o.unit,
+                o.range,
                 format!("{side} wheel: {}", o.description),
                 Dependence::Inputs,
             ));
@@ -1579,6 +1738,7 @@ pub fn variables() -> Vec<Var> {
         v.push(int_output(
             format!("{side}.patches"),
             VR_PATCHES[s],
+            PATCHES_RANGE,
             format!("{side} wheel: number of contact patches (0 = lifted)"),
             Dependence::Inputs,
         ));
@@ -1588,6 +1748,7 @@ pub fn variables() -> Vec<Var> {
                     format!("{side}.p{k}.{}", o.suffix),
                     patch_vr(s, k, o.q),
                     o.unit,
+                    o.range,
                     format!(
                         "{side} wheel, patch {k} (numbered from the field side, keeps its number while it exists, zero when absent): {}",
                         o.description
@@ -1601,6 +1762,7 @@ pub fn variables() -> Vec<Var> {
                 format!("{side}.{}", o.suffix),
                 wheel_vr(s, o.q),
                 o.unit,
+                o.range,
                 format!("{side} wheel: {}", o.description),
                 Dependence::Steps,
             ));
@@ -1611,6 +1773,7 @@ pub fn variables() -> Vec<Var> {
                     format!("{side}.{}[{i}]", a.suffix),
                     array_vr(s, a.array, i),
                     a.unit,
+                    a.range,
                     format!("{side} wheel: {} {}", a.description, grid_point_text(i)),
                     a.dependence,
                 ));
@@ -1620,12 +1783,14 @@ pub fn variables() -> Vec<Var> {
     v.push(int_output(
         "status".to_string(),
         VR_STATUS,
+        STATUS_RANGE,
         "Status bitmask of the last evaluation: 1 clamped input, 2 two-point contact, 4 a solve did not converge, 8 conformal patch (floored curvature), 16 contact at a profile end, 32 a non-Hertzian patch cut at its lateral scan limit, 64 wear outside the wear grid not accumulated, 128 a Hertz contact point in a flat gap (its single point, and its forces, can jump), 256 more than two patches on a wheel (the totals count them all), 512 speed below creepRegularisationSpeed".to_string(),
         Dependence::Inputs,
     ));
     v.push(int_output(
         "profileUpdates".to_string(),
         VR_PROFILE_UPDATES,
+        UPDATES_RANGE,
         "Number of profile updates since the start: the contact runs on the wheels worn by the wear accumulated up to the last one (part of the FMU state)".to_string(),
         Dependence::Steps,
     ));

@@ -14,5 +14,4 @@
 //! User documentation: `docs/fmu.md` (section FMI 3.0).
 pub mod description;
 pub mod export;
-pub mod host;
 pub mod types;

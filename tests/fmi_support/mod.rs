@@ -1,7 +1,7 @@
 //! Helpers for the tests that call the exported FMI functions through the C ABI.
 #![allow(dead_code)]
 
-pub use wheel_rail_wear::fmi::host::*;
+pub use fmi_host::*;
 
 /// Every Real value reference of the model description.
 pub fn all_real_vrs() -> Vec<u32> {

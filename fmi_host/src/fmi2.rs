@@ -1,17 +1,15 @@
-//! A minimal Rust-side FMI host for the tests, benches and examples that call the exported
-//! functions through the C ABI: a logger that collects the messages, instantiation with this
-//! FMU's GUID, and typed get/set by value reference.
-#![allow(unsafe_code)]
+//! The FMI 2.0 host: a logger that collects the messages, instantiation with this FMU's GUID,
+//! and typed get/set by value reference through the exported `fmi2*` functions.
 
 use std::ffi::{CStr, CString, c_char, c_int, c_void};
 use std::sync::Mutex;
 
-use super::config::{Parameters, default_state};
-use super::description::guid;
-use super::export::*;
-use super::si::WrwState;
-use super::types::{CallbackFunctions, CallbackLogger, Component};
-use super::variables::INT_PARAMS;
+use wheel_rail_wear::fmi::config::{Parameters, default_state};
+use wheel_rail_wear::fmi::description::guid;
+use wheel_rail_wear::fmi::export::*;
+use wheel_rail_wear::fmi::si::WrwState;
+use wheel_rail_wear::fmi::types::{CallbackFunctions, CallbackLogger, Component};
+use wheel_rail_wear::fmi::variables::INT_PARAMS;
 
 /// Messages a logger received: (status, category, message).
 pub type Log = Mutex<Vec<(i32, String, String)>>;

@@ -1,15 +1,14 @@
-//! A minimal Rust-side FMI 3.0 host for the tests: a logger that collects the messages,
-//! co-simulation instantiation with this FMU's instantiation token, and typed get/set by value
-//! reference through the exported `fmi3*` functions.
-#![allow(unsafe_code)]
+//! The FMI 3.0 host: a logger that collects the messages, instantiation (co-simulation or model
+//! exchange) with this FMU's instantiation token, and typed get/set by value reference through
+//! the exported `fmi3*` functions.
 
 use std::ffi::{CStr, CString, c_char, c_void};
 use std::ptr;
 
-use super::description::instantiation_token;
-use super::export::*;
-use super::types::{Instance3, Status3};
-use crate::fmi::host::Log;
+use crate::fmi2::Log;
+use wheel_rail_wear::fmi3::description::instantiation_token;
+use wheel_rail_wear::fmi3::export::*;
+use wheel_rail_wear::fmi3::types::{Instance3, Status3};
 
 /// The `fmi3LogMessageCallback`: the environment is a `*const Log`.
 unsafe extern "C" fn log_message(
