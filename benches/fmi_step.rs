@@ -6,7 +6,7 @@
 //! and off (`Evaluator::set_wear_enabled`): the contact step alone, and with the core's wear.
 
 use fmi_host::{Log, bench_instance, bench_parameters, bench_state, bench_step};
-use wheel_rail_wear::fmi::config::{Evaluator, Guess};
+use wheel_rail_wear::boundary::config::{Evaluator, Guess};
 
 fn main() {
     divan::main();

@@ -7,7 +7,7 @@
 //! `examples/fmi_step_count.rs`; its wear functions with `--toggle-collect` (docs/performance.md).
 
 use fmi_host::{bench_parameters, bench_state};
-use wheel_rail_wear::fmi::config::{Evaluator, Guess};
+use wheel_rail_wear::boundary::config::{Evaluator, Guess};
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();

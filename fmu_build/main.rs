@@ -20,7 +20,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use wheel_rail_wear::fmi::description::{
+use wheel_rail_wear::fmi2::description::{
     MODEL_IDENTIFIER, docs_with_variables, documentation_html, model_description,
 };
 use wheel_rail_wear::fmi3::description::{

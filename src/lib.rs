@@ -2,12 +2,15 @@
 #![deny(unsafe_code)]
 // Index loops over the two wheels and the three axes read better than zipped iterators here.
 #![allow(clippy::needless_range_loop)]
+pub mod boundary;
 #[allow(unsafe_code)]
 pub mod capi;
 #[allow(unsafe_code)]
-pub mod fmi;
+pub mod fmi2;
 #[allow(unsafe_code)]
 pub mod fmi3;
+#[allow(unsafe_code)]
+pub mod fmu;
 pub mod geometry;
 #[allow(unsafe_code)]
 pub mod handle;

@@ -3,8 +3,8 @@
 
 use std::ffi::{CStr, CString};
 
+use wheel_rail_wear::boundary::config::{Evaluator, Parameters, default_state};
 use wheel_rail_wear::capi::*;
-use wheel_rail_wear::fmi::config::{Evaluator, Parameters, default_state};
 
 fn last_error() -> String {
     // SAFETY: the API's own NUL-terminated string.
@@ -285,7 +285,7 @@ fn the_loaded_library_reports_the_abi_version_of_its_header() {
 fn wear_accumulation_and_profile_updates_equal_the_fmu_s() {
     use fmi_host::{Fmu, Log};
     let vr = |n: &str| {
-        wheel_rail_wear::fmi::variables::variables()
+        wheel_rail_wear::boundary::variables::variables()
             .into_iter()
             .find(|v| v.name == n)
             .unwrap_or_else(|| panic!("{n}"))

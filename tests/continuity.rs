@@ -13,7 +13,7 @@
 //!   jump above 20 N carries a status bit at one end (flat gap 128, two patches 2, or a load solve
 //!   that did not converge 4).
 
-use wheel_rail_wear::fmi::config::{Evaluator, Parameters, default_state};
+use wheel_rail_wear::boundary::config::{Evaluator, Parameters, default_state};
 use wheel_rail_wear::model::{
     ContactModel, LoadMode, STATUS_FLAT_GAP, STATUS_NOT_CONVERGED, STATUS_TWO_POINT,
 };

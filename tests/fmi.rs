@@ -8,11 +8,11 @@ use std::ffi::CString;
 use std::path::Path;
 
 use fmi_support::*;
-use wheel_rail_wear::fmi::description::{docs_with_variables, guid, model_description};
-use wheel_rail_wear::fmi::export::*;
-use wheel_rail_wear::fmi::instance::Tracker;
-use wheel_rail_wear::fmi::si::{WrwPatch, WrwWheel};
-use wheel_rail_wear::fmi::variables::{Causality, VarType, WEAR_POINTS, variables};
+use wheel_rail_wear::boundary::si::{WrwPatch, WrwWheel};
+use wheel_rail_wear::boundary::variables::{Causality, VarType, WEAR_POINTS, variables};
+use wheel_rail_wear::fmi2::description::{docs_with_variables, guid, model_description};
+use wheel_rail_wear::fmi2::export::*;
+use wheel_rail_wear::fmu::instance::Tracker;
 
 #[test]
 fn checked_in_model_description_and_docs_are_current() {
@@ -662,7 +662,7 @@ fn enumerations_and_strings_read_back() {
         .iter()
         .map(
             |n| match &vars.iter().find(|v| v.name == *n).unwrap().start {
-                Some(wheel_rail_wear::fmi::variables::Start::Integer(i)) => *i,
+                Some(wheel_rail_wear::boundary::variables::Start::Integer(i)) => *i,
                 _ => panic!(),
             },
         )

@@ -8,7 +8,7 @@ use std::ptr;
 mod fmi_support;
 use fmi_host::fmi3::Fmu3;
 use fmi_support::*;
-use wheel_rail_wear::fmi::variables::{WEAR_POINTS, WearArray, array_vr, variables};
+use wheel_rail_wear::boundary::variables::{WEAR_POINTS, WearArray, array_vr, variables};
 use wheel_rail_wear::fmi3::description::instantiation_token;
 use wheel_rail_wear::fmi3::export::*;
 
@@ -24,7 +24,7 @@ fn reals_fmi3(c: &Fmu3) -> Vec<u64> {
     let mut vrs = Vec::new();
     let mut n = 0;
     for v in variables() {
-        if v.ty != wheel_rail_wear::fmi::variables::VarType::Real {
+        if v.ty != wheel_rail_wear::boundary::variables::VarType::Real {
             continue;
         }
         if v.vr >= 10000 && v.vr % 1000 != 1 {
@@ -149,7 +149,7 @@ fn token_null_pointers_and_unsupported_functions() {
     let name = CString::new("x").unwrap();
     let bad = CString::new("{00000000-0000-0000-0000-000000000000}").unwrap();
     let token = CString::new(instantiation_token()).unwrap();
-    let fmi2_guid = CString::new(wheel_rail_wear::fmi::description::guid()).unwrap();
+    let fmi2_guid = CString::new(wheel_rail_wear::fmi2::description::guid()).unwrap();
     // SAFETY: valid strings; NULL where the standard allows it.
     unsafe {
         for t in [&bad, &fmi2_guid] {
@@ -340,7 +340,7 @@ fn fmu_state_round_trips_through_serialisation() {
         let two = Fmu::new("two", &log);
         let mut st3 = ptr::null_mut();
         assert_eq!(
-            wheel_rail_wear::fmi::export::fmi2DeSerializeFMUstate(
+            wheel_rail_wear::fmi2::export::fmi2DeSerializeFMUstate(
                 two.raw(),
                 bytes.as_ptr() as *const std::ffi::c_char,
                 size,

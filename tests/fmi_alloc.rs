@@ -10,8 +10,8 @@ use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 
 use fmi_support::{Fmu, Log, vr};
-use wheel_rail_wear::fmi::export::{fmi2DoStep, fmi2GetReal, fmi2SetReal};
-use wheel_rail_wear::fmi::variables::variables;
+use wheel_rail_wear::boundary::variables::variables;
+use wheel_rail_wear::fmi2::export::{fmi2DoStep, fmi2GetReal, fmi2SetReal};
 
 struct Counting;
 
@@ -70,7 +70,7 @@ fn steps(c: &Fmu, k0: usize, n: usize, outs: &[u32], buf: &mut [f64]) -> usize {
 fn steps_with_the_wear_outputs_allocate_nothing_and_a_profile_update_does() {
     let outs: Vec<u32> = variables()
         .iter()
-        .filter(|v| v.ty == wheel_rail_wear::fmi::variables::VarType::Real)
+        .filter(|v| v.ty == wheel_rail_wear::boundary::variables::VarType::Real)
         .map(|v| v.vr)
         .collect();
     let mut buf = vec![0.0; outs.len()];

@@ -74,7 +74,7 @@ fn get_and_set_state() {
     let mut st = std::ptr::null_mut();
     // SAFETY: live instances and their states.
     unsafe {
-        use wheel_rail_wear::fmi::export::*;
+        use wheel_rail_wear::fmi2::export::*;
         assert_eq!(fmi2GetFMUstate(c.raw(), &mut st), 0);
         assert_eq!(c.do_step(0.0, 1e-3), 0);
         let a = c.get_reals(&all_real_vrs()).1;
@@ -110,7 +110,7 @@ fn serialise_state() {
     assert_eq!(c.do_step(0.0, 1e-3), 0);
     // SAFETY: live instances and states; the buffer holds the size asked for.
     unsafe {
-        use wheel_rail_wear::fmi::export::*;
+        use wheel_rail_wear::fmi2::export::*;
         let mut st = std::ptr::null_mut();
         assert_eq!(fmi2GetFMUstate(c.raw(), &mut st), 0);
         let mut n = 0;
@@ -187,10 +187,10 @@ fn no_memory_callbacks() {
     }
     cb.allocate_memory = Some(never);
     let n = std::ffi::CString::new("mem").unwrap();
-    let g = std::ffi::CString::new(wheel_rail_wear::fmi::description::guid()).unwrap();
+    let g = std::ffi::CString::new(wheel_rail_wear::fmi2::description::guid()).unwrap();
     // SAFETY: valid strings and callbacks that outlive the instance.
     unsafe {
-        use wheel_rail_wear::fmi::export::*;
+        use wheel_rail_wear::fmi2::export::*;
         let c = fmi2Instantiate(n.as_ptr(), 1, g.as_ptr(), std::ptr::null(), &cb, 0, 0);
         assert!(!c.is_null());
         assert_eq!(fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), 0);
@@ -210,8 +210,8 @@ fn model_exchange_state() {
     assert_eq!(c.initialise(), 0);
     // SAFETY: live instances and their states; the buffer holds the size asked for.
     unsafe {
-        use wheel_rail_wear::fmi::export::*;
-        let mut info = wheel_rail_wear::fmi::types::EventInfo2::default();
+        use wheel_rail_wear::fmi2::export::*;
+        let mut info = wheel_rail_wear::fmi2::types::EventInfo2::default();
         assert_eq!(fmi2NewDiscreteStates(c.raw(), &mut info), 0);
         assert_eq!(fmi2EnterContinuousTimeMode(c.raw()), 0);
         let step = |t: f64| {
@@ -339,7 +339,7 @@ fn every_capability_set_is_exercised() {
     let descriptions = [
         (
             "FMI 2.0",
-            wheel_rail_wear::fmi::description::model_description(),
+            wheel_rail_wear::fmi2::description::model_description(),
         ),
         (
             "FMI 3.0",
@@ -375,7 +375,7 @@ fn every_capability_set_is_exercised() {
 #[test]
 fn every_numeric_variable_has_a_range_and_outputs_stay_in_it() {
     for xml in [
-        wheel_rail_wear::fmi::description::model_description(),
+        wheel_rail_wear::fmi2::description::model_description(),
         wheel_rail_wear::fmi3::description::model_description(),
     ] {
         for line in xml.lines() {
@@ -426,9 +426,9 @@ fn every_numeric_variable_has_a_range_and_outputs_stay_in_it() {
     // SAFETY: a live instance.
     assert_eq!(
         unsafe {
-            wheel_rail_wear::fmi::export::fmi2GetRealStatus(
+            wheel_rail_wear::fmi2::export::fmi2GetRealStatus(
                 c.raw(),
-                wheel_rail_wear::fmi::types::FMI2_LAST_SUCCESSFUL_TIME,
+                wheel_rail_wear::fmi2::types::FMI2_LAST_SUCCESSFUL_TIME,
                 &mut t,
             )
         },
@@ -437,7 +437,7 @@ fn every_numeric_variable_has_a_range_and_outputs_stay_in_it() {
     assert_eq!(t, 1e-6, "fmi2LastSuccessfulTime after a refused step");
     // SAFETY: a live instance.
     assert_eq!(
-        unsafe { wheel_rail_wear::fmi::export::fmi2Reset(c.raw()) },
+        unsafe { wheel_rail_wear::fmi2::export::fmi2Reset(c.raw()) },
         0
     );
     assert_eq!(penetration_hertz(&c), 0);

@@ -9,8 +9,8 @@ mod fmi_support;
 
 use fmi_host::fmi3::Fmu3;
 use fmi_support::*;
-use wheel_rail_wear::fmi::export::*;
-use wheel_rail_wear::fmi::types::EventInfo2;
+use wheel_rail_wear::fmi2::export::*;
+use wheel_rail_wear::fmi2::types::EventInfo2;
 
 /// Event mode → continuous-time mode (after initialisation or an event): the event's update,
 /// then fmi2EnterContinuousTimeMode. The event info.
@@ -56,9 +56,9 @@ fn inputs(k: usize) -> [(u32, f64); 2] {
 fn same(a: &[u64], b: &[u64], what: &str) {
     assert_eq!(a.len(), b.len(), "{what}: lengths");
     if let Some(i) = (0..a.len()).find(|&i| a[i] != b[i]) {
-        let name = &wheel_rail_wear::fmi::variables::variables()
+        let name = &wheel_rail_wear::boundary::variables::variables()
             .into_iter()
-            .filter(|v| v.ty == wheel_rail_wear::fmi::variables::VarType::Real)
+            .filter(|v| v.ty == wheel_rail_wear::boundary::variables::VarType::Real)
             .nth(i)
             .unwrap()
             .name;

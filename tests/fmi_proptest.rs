@@ -16,12 +16,12 @@ use proptest::test_runner::{Config, FileFailurePersistence};
 mod fmi_support;
 use fmi_host::fmi3::Fmu3;
 use fmi_support::*;
-use wheel_rail_wear::fmi::variables::{WEAR_POINTS, WearArray, array_vr, variables};
+use wheel_rail_wear::boundary::variables::{WEAR_POINTS, WearArray, array_vr, variables};
 use wheel_rail_wear::fmi3::export::*;
 use wheel_rail_wear::profile::ProfileKind;
 use wheel_rail_wear::profile::readers::{ProfileFormat, parse_profile};
 
-/// The relative tolerance on `currentCommunicationPoint` (src/fmi/instance.rs, docs/fmu.md).
+/// The relative tolerance on `currentCommunicationPoint` (src/fmu/instance.rs, docs/fmu.md).
 const TIME_TOLERANCE: f64 = 1e-9;
 
 fn config(cases: u32) -> Config {
@@ -211,7 +211,7 @@ fn run_fmi2(c: &Fmu, ops: &[Op]) -> Result<Vec<(String, i32)>, TestCaseError> {
     // SAFETY: a live instance; every pointer passed is valid or NULL with the count the
     // standard allows (NULL with a count > 0 is what is being tested, and the FMU checks it).
     unsafe {
-        use wheel_rail_wear::fmi::export::*;
+        use wheel_rail_wear::fmi2::export::*;
         for op in ops {
             let (what, s) = match op {
                 Op::SetReal(v) => ("SetReal", c.set_reals(v)),
@@ -350,7 +350,7 @@ fn run_fmi3(c: &Fmu3, ops: &[Op]) -> Result<Vec<(String, i32)>, TestCaseError> {
                     // nValues: right, or off by k
                     let arrays = v
                         .iter()
-                        .filter(|&&r| wheel_rail_wear::fmi::instance::fmi3_array(r).is_some())
+                        .filter(|&&r| wheel_rail_wear::fmu::instance::fmi3_array(r).is_some())
                         .count();
                     let n = (v.len() + arrays * (WEAR_POINTS - 1)) as i64 + k;
                     let n = n.max(0) as usize;
@@ -429,7 +429,7 @@ fn run_fmi3(c: &Fmu3, ops: &[Op]) -> Result<Vec<(String, i32)>, TestCaseError> {
 /// The recovery check after any sequence: reset, then a plain run works.
 fn recovers_fmi2(c: &Fmu) -> Result<(), TestCaseError> {
     // SAFETY: a live instance.
-    let s = unsafe { wheel_rail_wear::fmi::export::fmi2Reset(c.raw()) };
+    let s = unsafe { wheel_rail_wear::fmi2::export::fmi2Reset(c.raw()) };
     prop_assert_eq!(s, 0, "fmi2Reset");
     prop_assert_eq!(penetration_hertz(c), 0);
     prop_assert_eq!(c.set_reals(&[(102, -8e-5)]), 0);

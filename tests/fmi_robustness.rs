@@ -12,9 +12,9 @@ mod fmi_support;
 use fmi_host::fmi3::Fmu3;
 use fmi_support::*;
 use wheel_rail_wear::capi::*;
-use wheel_rail_wear::fmi::export::*;
-use wheel_rail_wear::fmi::instance::checksum;
+use wheel_rail_wear::fmi2::export::*;
 use wheel_rail_wear::fmi3::export::*;
+use wheel_rail_wear::fmu::instance::checksum;
 
 /// A stepped penetration-mode instance.
 fn stepped(log: &Log) -> Fmu<'_> {
@@ -271,7 +271,7 @@ fn a_call_on_an_instance_held_by_another_thread_is_refused_for_certain() {
     });
     cb.component_environment = &r as *const Rendezvous as *mut c_void;
     let name = std::ffi::CString::new("held").unwrap();
-    let guid = std::ffi::CString::new(wheel_rail_wear::fmi::description::guid()).unwrap();
+    let guid = std::ffi::CString::new(wheel_rail_wear::fmi2::description::guid()).unwrap();
     // SAFETY: valid strings and callbacks; `r` outlives the instance.
     let c = unsafe { fmi2Instantiate(name.as_ptr(), 1, guid.as_ptr(), ptr::null(), &cb, 0, 0) };
     assert!(!c.is_null());

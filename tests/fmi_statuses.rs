@@ -13,7 +13,7 @@
 mod fmi_support;
 use fmi_host::fmi3::Fmu3;
 use fmi_support::*;
-use wheel_rail_wear::fmi::config::{CONTACT_MODELS, NORMAL_MODES};
+use wheel_rail_wear::boundary::config::{CONTACT_MODELS, NORMAL_MODES};
 use wheel_rail_wear::model::{ContactModel, LoadMode, MIN_PATCH_LOAD, STATUS_NOT_CONVERGED};
 
 const OK: i32 = 0;
@@ -173,7 +173,7 @@ fn the_wear_grid_is_right_whenever_it_can_be_read() {
     let c = Fmu::new("init", &log);
     // SAFETY: our instance.
     unsafe {
-        use wheel_rail_wear::fmi::export::*;
+        use wheel_rail_wear::fmi2::export::*;
         assert_eq!(fmi2SetupExperiment(c.raw(), 0, 0.0, 0.0, 0, 0.0), OK);
         assert_eq!(fmi2EnterInitializationMode(c.raw()), OK);
     }
@@ -197,7 +197,7 @@ fn the_wear_grid_is_right_whenever_it_can_be_read() {
             OK
         );
     }
-    let n = wheel_rail_wear::fmi::variables::WEAR_POINTS;
+    let n = wheel_rail_wear::boundary::variables::WEAR_POINTS;
     let (st, g) = d.get_f64(&[10_000], n);
     assert_eq!(st, OK);
     assert_eq!(&g[..5], &want[..5]);
@@ -211,7 +211,7 @@ fn the_wear_grid_is_right_whenever_it_can_be_read() {
     );
     // SAFETY: our instance.
     unsafe {
-        use wheel_rail_wear::fmi::export::*;
+        use wheel_rail_wear::fmi2::export::*;
         assert_eq!(fmi2SetupExperiment(e.raw(), 0, 0.0, 0.0, 0, 0.0), OK);
         assert_eq!(fmi2EnterInitializationMode(e.raw()), OK);
     }
@@ -259,7 +259,7 @@ fn vanishing_loads_are_no_contact() {
 /// (whose load solve always starts cold).
 #[test]
 fn warm_starts_do_not_depend_on_the_sweep_direction() {
-    use wheel_rail_wear::fmi::config::{Evaluator, Guess, Parameters, default_state};
+    use wheel_rail_wear::boundary::config::{Evaluator, Guess, Parameters, default_state};
     use wheel_rail_wear::model::OmegaMode;
     for (m, omega_mode) in [
         (ContactModel::KP, OmegaMode::Input),

@@ -6,9 +6,9 @@
 mod fmi_support;
 
 use fmi_support::*;
-use wheel_rail_wear::fmi::config::{Evaluator, Parameters, ProfileUpdate, default_state};
-use wheel_rail_wear::fmi::export::*;
-use wheel_rail_wear::fmi::variables::WEAR_POINTS;
+use wheel_rail_wear::boundary::config::{Evaluator, Parameters, ProfileUpdate, default_state};
+use wheel_rail_wear::boundary::variables::WEAR_POINTS;
+use wheel_rail_wear::fmi2::export::*;
 use wheel_rail_wear::model::{ContactModel, LoadMode};
 
 /// The value references of `prefix[1]` … `prefix[WEAR_POINTS]`.
@@ -56,7 +56,7 @@ fn wearing_params() -> Parameters {
     }
 }
 
-fn wearing_state() -> wheel_rail_wear::fmi::si::WrwState {
+fn wearing_state() -> wheel_rail_wear::boundary::si::WrwState {
     let mut st = default_state();
     st.y = 3e-3;
     st.z = -8e-5;

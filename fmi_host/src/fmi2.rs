@@ -4,12 +4,12 @@
 use std::ffi::{CStr, CString, c_char, c_int, c_void};
 use std::sync::Mutex;
 
-use wheel_rail_wear::fmi::config::{Parameters, default_state};
-use wheel_rail_wear::fmi::description::guid;
-use wheel_rail_wear::fmi::export::*;
-use wheel_rail_wear::fmi::si::WrwState;
-use wheel_rail_wear::fmi::types::{CallbackFunctions, CallbackLogger, Component};
-use wheel_rail_wear::fmi::variables::INT_PARAMS;
+use wheel_rail_wear::boundary::config::{Parameters, default_state};
+use wheel_rail_wear::boundary::si::WrwState;
+use wheel_rail_wear::boundary::variables::INT_PARAMS;
+use wheel_rail_wear::fmi2::description::guid;
+use wheel_rail_wear::fmi2::export::*;
+use wheel_rail_wear::fmi2::types::{CallbackFunctions, CallbackLogger, Component};
 
 /// Messages a logger received: (status, category, message).
 pub type Log = Mutex<Vec<(i32, String, String)>>;

@@ -1,9 +1,9 @@
 //! The FMI 3.0 model description, made from the same variable table as the FMI 2.0 one
-//! ([`crate::fmi::variables`]): every scalar keeps its name, value reference, unit, start and
+//! ([`crate::boundary::variables`]): every scalar keeps its name, value reference, unit, start and
 //! range; each wear array (201 scalars `left.wearDepth[1]` … in FMI 2.0) is one `Float64`
 //! variable `left.wearDepth` with `<Dimension start="201"/>` and the value reference of its
 //! (unused) element 0, `10000 + 10000·s + 1000·a`. The ModelStructure has the same dependencies
-//! as FMI 2.0's ([`crate::fmi::description::Dependencies`]), by value reference.
+//! as FMI 2.0's ([`crate::fmi2::description::Dependencies`]), by value reference.
 //!
 //! The instantiation token is the 128-bit FNV-1a hash of the text with the token left out, as
 //! the FMI 2.0 GUID: it changes exactly when the description does.
@@ -11,14 +11,14 @@
 
 use std::fmt::Write;
 
-use crate::fmi::config::EnumKind;
-use crate::fmi::description::{
-    Dependencies, GUID_SLOT, LOG_CATEGORIES, MODEL_IDENTIFIER, UNITS, esc, guid_of, real,
-};
-use crate::fmi::instance::is_array_element;
-use crate::fmi::variables::{
+use crate::boundary::config::EnumKind;
+use crate::boundary::variables::{
     Causality, Start, Var, VarType, WEAR_POINTS, grid_point_text, variables,
 };
+use crate::fmi2::description::{
+    Dependencies, GUID_SLOT, LOG_CATEGORIES, MODEL_IDENTIFIER, UNITS, esc, guid_of, real,
+};
+use crate::fmu::instance::is_array_element;
 
 /// The capabilities both interfaces of the FMI 3.0 description share: (attribute, value). Each
 /// `true` is a promise that a test exercises (`tests/fmi_capabilities.rs`, `tests/fmi_me.rs`).
@@ -263,14 +263,14 @@ pub fn model_description() -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fmi::variables::{SIDES, WEAR_ARRAYS};
+    use crate::boundary::variables::{SIDES, WEAR_ARRAYS};
 
     #[test]
     fn token_is_stable_and_not_the_fmi2_guid() {
         let t = instantiation_token();
         assert_eq!(t, instantiation_token());
         assert_eq!(t.len(), 38);
-        assert_ne!(t, crate::fmi::description::guid());
+        assert_ne!(t, crate::fmi2::description::guid());
         let xml = model_description();
         assert!(xml.contains(&t) && !xml.contains(GUID_SLOT));
     }

@@ -4,7 +4,7 @@
 //!
 //! Co-simulation runs the same [`Instance`] as FMI 2.0 (its messages name the FMI 3.0 functions);
 //! what FMI 3.0 adds is checked here: `nValues` on every get and set (an array variable holds
-//! [`WEAR_POINTS`](crate::fmi::variables::WEAR_POINTS) values), the instantiation token, a NULL `resourcePath` (no resource folder),
+//! [`WEAR_POINTS`](crate::boundary::variables::WEAR_POINTS) values), the instantiation token, a NULL `resourcePath` (no resource folder),
 //! a NULL `instanceEnvironment` (handed back as it is) and a NULL `logMessage` (errors and
 //! warnings then go to stderr, debug messages nowhere). Model exchange, scheduled execution,
 //! model exchange runs on the same instance (`fmi3InstantiateModelExchange`; no continuous
@@ -24,9 +24,9 @@ use std::path::PathBuf;
 use std::ptr;
 
 use super::types::*;
-use crate::fmi::export::{panic_text, slice, slice_mut, text};
-use crate::fmi::fmu_state;
-use crate::fmi::instance::{Api, Fmi3Type, Instance, Interface, LogFn, Status, allowed};
+use crate::fmi2::export::{panic_text, slice, slice_mut, text};
+use crate::fmu::fmu_state;
+use crate::fmu::instance::{Api, Fmi3Type, Instance, Interface, LogFn, Status, allowed};
 use crate::handle;
 
 /// The registry tag of FMI 3.0 instances (crate::handle).
@@ -1370,7 +1370,7 @@ pub const FMI3_FUNCTIONS: &[&str] = &[
 ///
 /// # Safety
 /// `c` as in [`fmi3FreeInstance`].
-pub unsafe fn instance_state(c: Instance3) -> Option<crate::fmi::instance::State> {
+pub unsafe fn instance_state(c: Instance3) -> Option<crate::fmu::instance::State> {
     handle::acquire::<Instance>(c, TAG)
         .ok()
         .map(|inst| inst.state())

@@ -1,5 +1,5 @@
-//! The FMI 3.0 co-simulation unit: the same instances ([`crate::fmi::instance::Instance`]), the
-//! same variable table ([`crate::fmi::variables`]) and the same library as the FMI 2.0 one; only
+//! The FMI 3.0 co-simulation unit: the same instances ([`crate::fmu::instance::Instance`]), the
+//! same variable table ([`crate::boundary::variables`]) and the same library as the FMI 2.0 one; only
 //! the C functions (`fmi3*`, whose names do not collide with the `fmi2*` ones) and the model
 //! description differ. The wear grids are Float64 arrays of a fixed size there (one variable
 //! `left.wearDepth` with `<Dimension start="201"/>` instead of 201 scalars).

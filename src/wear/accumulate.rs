@@ -385,8 +385,8 @@ mod tests {
     /// The band-limited summary is the core's, bit for bit.
     #[test]
     fn the_summary_is_the_core_s() {
-        let p = crate::fmi::config::Parameters::default();
-        let ev = crate::fmi::config::Evaluator::new(&p, None).unwrap();
+        let p = crate::boundary::config::Parameters::default();
+        let ev = crate::boundary::config::Evaluator::new(&p, None).unwrap();
         let geo = WearGeometry::new([ev.model().wear_grid(0), ev.model().wear_grid(1)]);
         let n = geo.len();
         for (a, b) in [(0, 0), (0, 3), (40, 90), (150, n), (0, n)] {

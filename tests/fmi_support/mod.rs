@@ -5,7 +5,7 @@ pub use fmi_host::*;
 
 /// Every Real value reference of the model description.
 pub fn all_real_vrs() -> Vec<u32> {
-    use wheel_rail_wear::fmi::variables::{VarType, variables};
+    use wheel_rail_wear::boundary::variables::{VarType, variables};
     variables()
         .iter()
         .filter(|v| v.ty == VarType::Real)
@@ -23,7 +23,7 @@ pub fn vr(name: &str) -> u32 {
     static VRS: std::sync::OnceLock<std::collections::HashMap<String, u32>> =
         std::sync::OnceLock::new();
     *VRS.get_or_init(|| {
-        wheel_rail_wear::fmi::variables::variables()
+        wheel_rail_wear::boundary::variables::variables()
             .into_iter()
             .map(|v| (v.name, v.vr))
             .collect()

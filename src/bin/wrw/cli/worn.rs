@@ -15,8 +15,8 @@ use std::path::Path;
 use std::sync::Arc;
 
 use super::{Opts, Result, failed, load_profile, usage};
-use wheel_rail_wear::fmi::config::{MIN_WEAR_GRID_M, Parameters};
-use wheel_rail_wear::fmi::variables::WEAR_POINTS;
+use wheel_rail_wear::boundary::config::{MIN_WEAR_GRID_M, Parameters};
+use wheel_rail_wear::boundary::variables::WEAR_POINTS;
 use wheel_rail_wear::profile::ProfileKind;
 use wheel_rail_wear::wear::ProfileWearGrid;
 use wheel_rail_wear::wear::update::worn_profile;

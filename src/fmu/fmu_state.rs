@@ -6,8 +6,8 @@
 use std::ffi::c_void;
 use std::ptr;
 
-use super::export::{null_arg, slice, slice_mut};
-use super::instance::{Instance, Snapshot, Status, allowed};
+use crate::fmi2::export::{null_arg, slice, slice_mut};
+use crate::fmu::instance::{Instance, Snapshot, Status, allowed};
 use crate::handle::{self, Guard, Refused};
 
 /// What distinguishes the two standards' states: the registry tag of their handles and the words

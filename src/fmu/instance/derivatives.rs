@@ -23,8 +23,8 @@
 //! derivatives are 0.
 #![deny(unsafe_code)]
 
-use super::super::variables::{Causality, INPUTS, InputDef};
 use super::{Instance, Status, allowed};
+use crate::boundary::variables::{Causality, INPUTS, InputDef};
 use crate::model::STATUS_NOT_CONVERGED;
 
 /// The absolute difference step of an input with `unit` (see the module docs).

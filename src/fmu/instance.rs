@@ -1,6 +1,6 @@
 //! One FMU instance: its state machine, its variable values, the model it evaluates, the patch
 //! tracking, the wear accumulation and profile update ([`super::wear`]) and the FMU state
-//! (get/set/serialise). Safe Rust: the C functions of [`super::export`] turn pointers into slices
+//! (get/set/serialise). Safe Rust: the C functions of [`crate::fmi2::export`] turn pointers into slices
 //! and call these methods.
 //!
 //! # Per step
@@ -29,17 +29,19 @@
 use std::ffi::{CStr, CString, c_char};
 use std::path::PathBuf;
 
-use super::config::{Evaluator, Guess, Parameters, STATUS_MORE_PATCHES};
-use super::description::{LOG_CALLS, LOG_CATEGORIES, LOG_ERROR, LOG_EVENTS, LOG_WARNING, guid};
-use super::si::{WrwResult, WrwState, WrwWheel};
-use super::uri::resource_dir;
-use super::variables::{
+use crate::boundary::config::{Evaluator, Guess, Parameters, STATUS_MORE_PATCHES};
+use crate::boundary::si::{WrwResult, WrwState, WrwWheel};
+use crate::boundary::variables::{
     Causality, FMU_PATCHES, INPUTS, INT_PARAMS, INT_VR, PATCH_OUTPUTS, REAL_PARAMS, REAL_VR_END,
     STR_PARAMS, STR_VR, Start, VR_DISTANCE, VR_PATCHES, VR_PROFILE_UPDATES, VR_SPEED, VR_STATUS,
     Var, VarType, Variability, WEAR_POINTS, WHEEL_OUTPUTS, WHEEL_WEAR_OUTPUTS, WHEELSET_OUTPUTS,
     WearArray, array_vr, patch_vr, variables, wheel_vr,
 };
-use super::variables::{DISTANCE_RANGE, WEAR_DEPTH_RANGE};
+use crate::boundary::variables::{DISTANCE_RANGE, WEAR_DEPTH_RANGE};
+use crate::fmi2::description::{
+    LOG_CALLS, LOG_CATEGORIES, LOG_ERROR, LOG_EVENTS, LOG_WARNING, guid,
+};
+use crate::fmi2::uri::resource_dir;
 use crate::model::{STATUS_CLAMPED, STATUS_NOT_CONVERGED};
 use crate::wear::accumulate::update_label;
 use crate::wear::{WearGeometry, WearState};
@@ -148,7 +150,7 @@ pub mod allowed {
 
 fn state_names(mask: u8) -> String {
     let all = [
-        super::instance::State::Instantiated,
+        crate::fmu::instance::State::Instantiated,
         State::InitializationMode,
         State::StepComplete,
         State::Terminated,

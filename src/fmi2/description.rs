@@ -1,6 +1,6 @@
 //! The model description (FMI 2.0 `modelDescription.xml`), the FMU's HTML documentation and the
 //! variable list of `docs/fmu.md`, all generated from the variable table
-//! ([`super::variables`]) and the enumeration tables ([`super::config`]).
+//! ([`crate::boundary::variables`]) and the enumeration tables ([`crate::boundary::config`]).
 //!
 //! # GUID
 //! The GUID is a 128-bit FNV-1a hash of the description's text with the GUID left out, written as
@@ -39,8 +39,8 @@
 
 use std::fmt::Write;
 
-use super::config::EnumKind;
-use super::variables::{
+use crate::boundary::config::EnumKind;
+use crate::boundary::variables::{
     Acts, Causality, Dependence, Start, Var, VarType, grid_point_text, variables,
 };
 
@@ -185,7 +185,7 @@ fn description_text(guid: &str) -> String {
     x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
     let _ = writeln!(
         x,
-        "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"{MODEL_IDENTIFIER}\" guid=\"{guid}\" description=\"{}\" author=\"WheelRailWear developers\" version=\"{}\" license=\"Apache-2.0\" generationTool=\"wheel_rail_wear {} (src/fmi/description.rs)\" variableNamingConvention=\"structured\" numberOfEventIndicators=\"0\">",
+        "<fmiModelDescription fmiVersion=\"2.0\" modelName=\"{MODEL_IDENTIFIER}\" guid=\"{guid}\" description=\"{}\" author=\"WheelRailWear developers\" version=\"{}\" license=\"Apache-2.0\" generationTool=\"wheel_rail_wear {} (src/fmi2/description.rs)\" variableNamingConvention=\"structured\" numberOfEventIndicators=\"0\">",
         esc(
             "Wheel-rail contact of one railway wheelset: kinematics in, contact forces of both wheels out (Hertz + FASTSIM; SI units, track frame x forward, y left, z up)"
         ),

@@ -15,9 +15,9 @@ use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::ptr;
 
 use super::description::LOG_ERROR;
-use super::fmu_state;
-use super::instance::{Instance, Interface, LogFn, State, Status, allowed};
 use super::types::*;
+use crate::fmu::fmu_state;
+use crate::fmu::instance::{Instance, Interface, LogFn, State, Status, allowed};
 use crate::handle;
 
 /// The registry tag of FMI 2.0 instances (crate::handle).

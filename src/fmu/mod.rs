@@ -1,0 +1,10 @@
+//! The neutral FMU instance under both standards' adapters ([`crate::fmi2`], [`crate::fmi3`]):
+//! one instance with a value API by value reference, the interface (co-simulation or model
+//! exchange) a runtime property, and the FMU state's implementation.
+//!
+//! | module | holds |
+//! |---|---|
+//! | [`instance`] | the instance: state machine, values, patch tracking, wear accumulation, FMU state, model exchange, directional derivatives |
+//! | [`fmu_state`] | FMU states of both standards: get, set, free, serialise (checksummed), deserialise |
+pub(crate) mod fmu_state;
+pub mod instance;
