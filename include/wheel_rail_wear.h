@@ -58,6 +58,16 @@
 #define WRW_STATUS_PATCH_TRUNCATED 32
 
 /**
+ * Status bit: wear fell outside the wear grid and was not accumulated.
+ */
+#define WRW_STATUS_WEAR_OFF_GRID 64
+
+/**
+ * Status bit (Hertz): a contact point in a flat stretch of the gap (its forces can jump).
+ */
+#define WRW_STATUS_FLAT_GAP 128
+
+/**
  * Status bit (FMU only): a wheel had more than two patches.
  */
 #define WRW_STATUS_MORE_PATCHES 256

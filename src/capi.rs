@@ -72,21 +72,38 @@ pub const WRW_STATUS_CONFORMAL: u32 = 8;
 pub const WRW_STATUS_PROFILE_END: u32 = 16;
 /// Status bit: a non-Hertzian patch was cut at its lateral scan limit.
 pub const WRW_STATUS_PATCH_TRUNCATED: u32 = 32;
+/// Status bit: wear fell outside the wear grid and was not accumulated.
+pub const WRW_STATUS_WEAR_OFF_GRID: u32 = 64;
+/// Status bit (Hertz): a contact point in a flat stretch of the gap (its forces can jump).
+pub const WRW_STATUS_FLAT_GAP: u32 = 128;
 /// Status bit (FMU only): a wheel had more than two patches.
 pub const WRW_STATUS_MORE_PATCHES: u32 = 256;
 /// Status bit: |speed| below the creepage regularisation speed (0.1 m/s).
 pub const WRW_STATUS_LOW_SPEED: u32 = 512;
 
+/// Every `WRW_STATUS_*`, in the order of [`crate::boundary::status::STATUS_BITS`].
+const WRW_STATUS_ALL: [u32; 10] = [
+    WRW_STATUS_CLAMPED,
+    WRW_STATUS_TWO_POINT,
+    WRW_STATUS_NOT_CONVERGED,
+    WRW_STATUS_CONFORMAL,
+    WRW_STATUS_PROFILE_END,
+    WRW_STATUS_PATCH_TRUNCATED,
+    WRW_STATUS_WEAR_OFF_GRID,
+    WRW_STATUS_FLAT_GAP,
+    WRW_STATUS_MORE_PATCHES,
+    WRW_STATUS_LOW_SPEED,
+];
+
+// the C constants are the status table's bits, each one, in its order
 const _: () = {
-    use crate::model as m;
-    assert!(WRW_STATUS_CLAMPED == m::STATUS_CLAMPED);
-    assert!(WRW_STATUS_TWO_POINT == m::STATUS_TWO_POINT);
-    assert!(WRW_STATUS_NOT_CONVERGED == m::STATUS_NOT_CONVERGED);
-    assert!(WRW_STATUS_CONFORMAL == m::STATUS_CONFORMAL);
-    assert!(WRW_STATUS_PROFILE_END == m::STATUS_PROFILE_END);
-    assert!(WRW_STATUS_PATCH_TRUNCATED == m::STATUS_PATCH_TRUNCATED);
-    assert!(WRW_STATUS_MORE_PATCHES == config::STATUS_MORE_PATCHES);
-    assert!(WRW_STATUS_LOW_SPEED == config::STATUS_LOW_SPEED);
+    use crate::boundary::status::STATUS_BITS;
+    assert!(WRW_STATUS_ALL.len() == STATUS_BITS.len());
+    let mut i = 0;
+    while i < WRW_STATUS_ALL.len() {
+        assert!(WRW_STATUS_ALL[i] == STATUS_BITS[i].0);
+        i += 1;
+    }
 };
 
 /// `contact_model`: Hertz (numbers as the FMU's Enumeration items).

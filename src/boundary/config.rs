@@ -26,10 +26,7 @@ use crate::tangential::creepage::{Kinematics, RailVelocity, V_REG_MM_S};
 use crate::tangential::fastsim::TractionBound;
 use crate::wear::{SlipSource, UsfdPolicy, WearDistance, WearLaw, WearSettings};
 
-/// Status bit (FMU): a wheel had more than two patches; the FMU reports two, its totals count all.
-pub const STATUS_MORE_PATCHES: u32 = 256;
-/// Status bit: |speed| is below the creepage regularisation speed.
-pub const STATUS_LOW_SPEED: u32 = 512;
+pub use super::status::{STATUS_LOW_SPEED, STATUS_MORE_PATCHES};
 
 /// One item of an enumeration.
 #[derive(Debug)]

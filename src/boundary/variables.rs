@@ -1784,7 +1784,7 @@ pub fn variables() -> Vec<Var> {
         "status".to_string(),
         VR_STATUS,
         STATUS_RANGE,
-        "Status bitmask of the last evaluation: 1 clamped input, 2 two-point contact, 4 a solve did not converge, 8 conformal patch (floored curvature), 16 contact at a profile end, 32 a non-Hertzian patch cut at its lateral scan limit, 64 wear outside the wear grid not accumulated, 128 a Hertz contact point in a flat gap (its single point, and its forces, can jump), 256 more than two patches on a wheel (the totals count them all), 512 speed below creepRegularisationSpeed".to_string(),
+        super::status::description(),
         Dependence::Inputs,
     ));
     v.push(int_output(
