@@ -23,7 +23,7 @@
 
 use std::any::{Any, TypeId};
 use std::collections::BTreeMap;
-use std::ffi::c_void;
+use std::ffi::{CStr, c_char, c_void};
 use std::ops::{Deref, DerefMut};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::ptr::NonNull;
@@ -176,6 +176,51 @@ pub fn call<T: 'static, R>(
             let _ = catch_unwind(AssertUnwindSafe(|| on_panic(&mut g, &what)));
             failed
         }
+    }
+}
+
+// ------------------------------------------------------------------ pointer helpers of the exports
+
+/// A slice from a C array; `None` when the pointer is NULL but `n` > 0.
+///
+/// # Safety
+/// `p` is NULL or points to `n` valid values.
+pub unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
+    if n == 0 {
+        Some(&[])
+    } else if p.is_null() {
+        None
+    } else {
+        // SAFETY: by the caller's contract.
+        Some(unsafe { std::slice::from_raw_parts(p, n) })
+    }
+}
+
+/// A mutable slice from a C array; `None` when the pointer is NULL but `n` > 0.
+///
+/// # Safety
+/// `p` is NULL or points to `n` writable values.
+pub unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
+    if n == 0 {
+        Some(&mut [])
+    } else if p.is_null() {
+        None
+    } else {
+        // SAFETY: by the caller's contract.
+        Some(unsafe { std::slice::from_raw_parts_mut(p, n) })
+    }
+}
+
+/// A C string as text (lossy UTF-8); `None` for NULL.
+///
+/// # Safety
+/// `p` is NULL or a NUL-terminated string.
+pub unsafe fn text(p: *const c_char) -> Option<String> {
+    if p.is_null() {
+        None
+    } else {
+        // SAFETY: by the caller's contract.
+        Some(unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
     }
 }
 

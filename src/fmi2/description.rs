@@ -47,35 +47,7 @@ use crate::boundary::variables::{
 /// The FMI model identifier: the name of the shared library in `binaries/linux64/`.
 pub const MODEL_IDENTIFIER: &str = "WheelRailWear";
 
-/// The log categories: (name, description). Errors and warnings are always reported; the others
-/// only with debug logging on.
-/// Index of `logStatusError` in [`LOG_CATEGORIES`].
-pub const LOG_ERROR: usize = 0;
-/// Index of `logStatusWarning`.
-pub const LOG_WARNING: usize = 1;
-/// Index of `logEvents`.
-pub const LOG_EVENTS: usize = 2;
-/// Index of `logCalls`.
-pub const LOG_CALLS: usize = 3;
-
-pub const LOG_CATEGORIES: &[(&str, &str)] = &[
-    (
-        "logStatusError",
-        "Errors: an illegal call, a bad argument, a refused parameter or input (always reported)",
-    ),
-    (
-        "logStatusWarning",
-        "Warnings: an input clamped, a solve that did not converge (always reported)",
-    ),
-    (
-        "logEvents",
-        "Contact events: a patch appearing or disappearing",
-    ),
-    (
-        "logCalls",
-        "Every FMI function call, by name, with the state it finds (debugging an importer)",
-    ),
-];
+pub use crate::fmu::log::{LOG_CALLS, LOG_CATEGORIES, LOG_ERROR, LOG_EVENTS, LOG_WARNING};
 
 /// Units: (name, [kg, m, s, rad] exponents).
 pub(crate) const UNITS: &[(&str, [i32; 4])] = &[

@@ -63,51 +63,10 @@ unsafe fn call(
     )
 }
 
-/// A slice from a C array; `None` when the pointer is NULL but `n` > 0.
-///
-/// # Safety
-/// `p` is NULL or points to `n` valid values.
-pub(crate) unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
-    if n == 0 {
-        Some(&[])
-    } else if p.is_null() {
-        None
-    } else {
-        // SAFETY: by the caller's contract.
-        Some(unsafe { std::slice::from_raw_parts(p, n) })
-    }
-}
-
-/// A mutable slice from a C array; `None` when the pointer is NULL but `n` > 0.
-///
-/// # Safety
-/// `p` is NULL or points to `n` writable values.
-pub(crate) unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
-    if n == 0 {
-        Some(&mut [])
-    } else if p.is_null() {
-        None
-    } else {
-        // SAFETY: by the caller's contract.
-        Some(unsafe { std::slice::from_raw_parts_mut(p, n) })
-    }
-}
+pub(crate) use crate::handle::{slice, slice_mut, text};
 
 pub(crate) fn null_arg(inst: &Instance, func: &str, what: &str) -> Status {
-    inst.error(func, &format!("argument {what} is a NULL pointer"))
-}
-
-/// A C string as text (lossy UTF-8); `None` for NULL.
-///
-/// # Safety
-/// `p` is NULL or a NUL-terminated string.
-pub(crate) unsafe fn text(p: *const c_char) -> Option<String> {
-    if p.is_null() {
-        None
-    } else {
-        // SAFETY: by the caller's contract.
-        Some(unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
-    }
+    inst.null_arg(func, what)
 }
 
 /// Returns "default": the platform types of this FMU are the standard's default ones.
@@ -199,7 +158,26 @@ pub unsafe extern "C" fn fmi2Instantiate(
         };
         // SAFETY: the caller's contract.
         let loc = unsafe { text(fmu_resource_location) };
-        match Instance::new(&shown, &guid, loc.as_deref(), log, logging_on != 0) {
+        let resources = match loc.as_deref() {
+            None | Some("") => None,
+            Some(loc) => match super::uri::resource_dir(loc) {
+                Ok(p) => Some(p),
+                Err(e) => {
+                    return fail(
+                        log,
+                        &format!("fmi2Instantiate: fmuResourceLocation {loc:?}: {e}"),
+                    );
+                }
+            },
+        };
+        match Instance::with_api(
+            &super::ADAPTER,
+            &shown,
+            &guid,
+            resources,
+            log,
+            logging_on != 0,
+        ) {
             Ok(mut inst) => {
                 inst.set_interface(interface);
                 handle::new(TAG, inst) as Component

@@ -12,3 +12,14 @@ pub mod description;
 pub mod export;
 pub mod types;
 pub mod uri;
+
+use crate::fmu::instance::{Adapter, Api};
+
+/// The FMI 2.0 adapter: the GUID of its description; its words are the instance's own.
+pub static ADAPTER: Adapter = Adapter {
+    api: Api::Fmi2,
+    token: description::guid,
+    token_name: "GUID",
+    instantiate: "fmi2Instantiate",
+    words: str::to_string,
+};

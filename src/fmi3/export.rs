@@ -24,10 +24,10 @@ use std::path::PathBuf;
 use std::ptr;
 
 use super::types::*;
-use crate::fmi2::export::{panic_text, slice, slice_mut, text};
 use crate::fmu::fmu_state;
-use crate::fmu::instance::{Api, Fmi3Type, Instance, Interface, LogFn, Status, allowed};
+use crate::fmu::instance::{Fmi3Type, Instance, Interface, LogFn, Status, allowed};
 use crate::handle;
+use crate::handle::{panic_text, slice, slice_mut, text};
 
 /// The registry tag of FMI 3.0 instances (crate::handle).
 const TAG: u64 = 0x5752_5746_4d55_3330; // "WRWFMU30"
@@ -71,7 +71,7 @@ unsafe fn call(
 }
 
 fn null_arg(inst: &Instance, func: &str, what: &str) -> Status {
-    inst.error(func, &format!("argument {what} is a NULL pointer"))
+    inst.null_arg(func, what)
 }
 
 /// The logger of an instance: the importer's `logMessage`, or stderr for errors and warnings
@@ -201,7 +201,14 @@ unsafe fn instantiate(
         let resources = unsafe { text(resource_path) }
             .filter(|p| !p.is_empty())
             .map(PathBuf::from);
-        match Instance::with_api(Api::Fmi3, &shown, &token, resources, log, logging_on) {
+        match Instance::with_api(
+            &super::words::ADAPTER,
+            &shown,
+            &token,
+            resources,
+            log,
+            logging_on,
+        ) {
             Ok(mut inst) => {
                 inst.set_interface(interface);
                 handle::new(TAG, inst) as Instance3

@@ -15,3 +15,4 @@
 pub mod description;
 pub mod export;
 pub mod types;
+pub mod words;

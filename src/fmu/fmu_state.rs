@@ -6,9 +6,9 @@
 use std::ffi::c_void;
 use std::ptr;
 
-use crate::fmi2::export::{null_arg, slice, slice_mut};
 use crate::fmu::instance::{Instance, Snapshot, Status, allowed};
 use crate::handle::{self, Guard, Refused};
+use crate::handle::{slice, slice_mut};
 
 /// What distinguishes the two standards' states: the registry tag of their handles and the words
 /// of the messages.
@@ -52,7 +52,7 @@ pub(crate) unsafe fn get(
     state: *mut *mut c_void,
 ) -> Status {
     if state.is_null() {
-        return null_arg(inst, func, k.label);
+        return inst.null_arg(func, k.label);
     }
     // SAFETY: the caller's contract.
     unsafe {
@@ -93,7 +93,7 @@ pub(crate) unsafe fn free(
     state: *mut *mut c_void,
 ) -> Status {
     if state.is_null() {
-        return null_arg(inst, func, k.label);
+        return inst.null_arg(func, k.label);
     }
     // SAFETY: the caller's contract.
     unsafe {
@@ -123,7 +123,7 @@ pub(crate) unsafe fn serialized_size(
     size: *mut usize,
 ) -> Status {
     if size.is_null() {
-        return null_arg(inst, func, "size");
+        return inst.null_arg(func, "size");
     }
     match state_box(k, state) {
         Ok(b) => {
@@ -164,7 +164,7 @@ pub(crate) unsafe fn serialize(
     }
     // SAFETY: `bytes` holds at least `size` ≥ data.len() bytes by the caller's contract.
     let Some(out) = (unsafe { slice_mut(bytes, data.len()) }) else {
-        return null_arg(inst, func, "serializedState");
+        return inst.null_arg(func, "serializedState");
     };
     out.copy_from_slice(&data);
     Status::Ok
@@ -184,11 +184,11 @@ pub(crate) unsafe fn deserialize(
     state: *mut *mut c_void,
 ) -> Status {
     if state.is_null() {
-        return null_arg(inst, func, k.label);
+        return inst.null_arg(func, k.label);
     }
     // SAFETY: the caller's contract.
     let Some(data) = (unsafe { slice(bytes, size) }) else {
-        return null_arg(inst, func, "serializedState");
+        return inst.null_arg(func, "serializedState");
     };
     if !inst.allowed(func, allowed::ANY) {
         return Status::Error;

@@ -29,6 +29,7 @@
 use std::ffi::{CStr, CString, c_char};
 use std::path::PathBuf;
 
+use super::log::{LOG_CALLS, LOG_CATEGORIES, LOG_ERROR, LOG_EVENTS, LOG_WARNING};
 use crate::boundary::config::{Evaluator, Guess, Parameters, STATUS_MORE_PATCHES};
 use crate::boundary::si::{WrwResult, WrwState, WrwWheel};
 use crate::boundary::variables::{
@@ -38,10 +39,6 @@ use crate::boundary::variables::{
     WearArray, array_vr, patch_vr, variables, wheel_vr,
 };
 use crate::boundary::variables::{DISTANCE_RANGE, WEAR_DEPTH_RANGE};
-use crate::fmi2::description::{
-    LOG_CALLS, LOG_CATEGORIES, LOG_ERROR, LOG_EVENTS, LOG_WARNING, guid,
-};
-use crate::fmi2::uri::resource_dir;
 use crate::model::{STATUS_CLAMPED, STATUS_NOT_CONVERGED};
 use crate::wear::accumulate::update_label;
 use crate::wear::{WearGeometry, WearState};
@@ -179,71 +176,20 @@ pub enum Api {
     Fmi3,
 }
 
-/// FMI 2.0 names in messages whose FMI 3.0 counterparts are not the name with `fmi3` for `fmi2`.
-const FMI3_NAMES: &[(&str, &str)] = &[
-    ("fmi2GetReal", "fmi3GetFloat64"),
-    ("fmi2SetReal", "fmi3SetFloat64"),
-    ("fmi2GetInteger", "fmi3GetInt32/fmi3GetInt64"),
-    ("fmi2SetInteger", "fmi3SetInt32/fmi3SetInt64"),
-    ("fmi2SetupExperiment", "fmi3EnterInitializationMode"),
-    ("fmi2Instantiate", "fmi3InstantiateCoSimulation"),
-    ("fmi2DeSerializeFMUstate", "fmi3DeserializeFMUState"),
-    ("fmi2SerializedFMUstateSize", "fmi3SerializedFMUStateSize"),
-    ("fmi2SerializeFMUstate", "fmi3SerializeFMUState"),
-    ("fmi2GetFMUstate", "fmi3GetFMUState"),
-    ("fmi2SetFMUstate", "fmi3SetFMUState"),
-    ("fmi2FreeFMUstate", "fmi3FreeFMUState"),
-    ("fmi2NewDiscreteStates", "fmi3UpdateDiscreteStates"),
-    ("fmi2GetDerivatives", "fmi3GetContinuousStateDerivatives"),
-    (
-        "fmi2GetDirectionalDerivative",
-        "fmi3GetDirectionalDerivative",
-    ),
-    ("StepComplete", "StepMode"),
-];
-
-/// A message of the FMI 2.0 layer in FMI 3.0's words: each FMI 2.0 identifier — a word
-/// `fmi2` + capital (`fmi2DoStep`, `fmi2OK`, `fmi2Component`) or `StepComplete` — becomes its FMI
-/// 3.0 counterpart. Text in double quotes (a value, such as a profile path) and words that are
-/// part of a path or file name (next to `/`, `\` or `.`) are left as they are.
-pub fn fmi3_words(msg: &str) -> String {
-    let b = msg.as_bytes();
-    let ident = |c: u8| c.is_ascii_alphanumeric() || c == b'_';
-    let path = |c: u8| c == b'/' || c == b'\\' || c == b'.';
-    let mut out = String::with_capacity(msg.len() + 16);
-    let (mut i, mut quoted) = (0, false);
-    while i < b.len() {
-        let c = b[i];
-        if c == b'"' {
-            quoted = !quoted;
-        }
-        if !quoted && (i == 0 || !(ident(b[i - 1]) || path(b[i - 1]))) && (c == b'f' || c == b'S') {
-            let mut j = i;
-            while j < b.len() && ident(b[j]) {
-                j += 1;
-            }
-            let word = &msg[i..j];
-            let next_is_path = j < b.len() && path(b[j]) && j + 1 < b.len() && ident(b[j + 1]);
-            let fmi2 = word.len() > 4
-                && word.starts_with("fmi2")
-                && word.as_bytes()[4].is_ascii_uppercase();
-            if !next_is_path && (fmi2 || word == "StepComplete") {
-                match FMI3_NAMES.iter().find(|(a, _)| *a == word) {
-                    Some((_, to)) => out.push_str(to),
-                    None => {
-                        out.push_str("fmi3");
-                        out.push_str(&word[4..]);
-                    }
-                }
-                i = j;
-                continue;
-            }
-        }
-        let ch = msg[i..].chars().next().unwrap_or(' ');
-        out.push(ch);
-        i += ch.len_utf8();
-    }
-    out
+/// What a standard's adapter gives its instances: which standard it is, the token its model
+/// description carries, and its words. The instance writes its messages in FMI 2.0's words;
+/// `words` puts them in the adapter's ([`crate::fmi2::ADAPTER`], [`crate::fmi3::words::ADAPTER`]).
+pub struct Adapter {
+    /// The standard.
+    pub api: Api,
+    /// The GUID (FMI 2.0) or instantiation token (FMI 3.0) of the adapter's model description.
+    pub token: fn() -> String,
+    /// What the token is called in messages ("GUID", "instantiation token").
+    pub token_name: &'static str,
+    /// The instantiation function named in messages.
+    pub instantiate: &'static str,
+    /// A message of the instance in the adapter's words.
+    pub words: fn(&str) -> String,
 }
 
 /// Wheel profile coordinate (m) within which a patch is taken to be the one of the last
@@ -462,7 +408,7 @@ pub struct Wants {
 
 /// An FMU instance.
 pub struct Instance {
-    api: Api,
+    adapter: &'static Adapter,
     interface: Interface,
     /// Scratch copies of the values an evaluation writes, for the directional derivatives
     /// (allocated once).
@@ -496,53 +442,22 @@ pub struct Instance {
 pub type InstantiateError = String;
 
 impl Instance {
-    /// fmi2Instantiate (co-simulation): check the GUID, parse the resource location (a URI).
-    pub fn new(
-        name: &str,
-        fmu_guid: &str,
-        resource_location: Option<&str>,
-        logger: LogFn,
-        logging_on: bool,
-    ) -> Result<Instance, (LogFn, InstantiateError)> {
-        let resources = match resource_location {
-            None => None,
-            Some("") => None,
-            Some(loc) => match resource_dir(loc) {
-                Ok(p) => Some(p),
-                Err(e) => {
-                    return Err((
-                        logger,
-                        format!("fmi2Instantiate: fmuResourceLocation {loc:?}: {e}"),
-                    ));
-                }
-            },
-        };
-        Self::with_api(Api::Fmi2, name, fmu_guid, resources, logger, logging_on)
-    }
-
-    /// An instance for `api`: `token` must be that version's GUID or instantiation token;
+    /// An instance for the adapter's standard: `token` must be its GUID or instantiation token;
     /// `resources` is the resource folder (none: profile files only by absolute path).
     pub fn with_api(
-        api: Api,
+        adapter: &'static Adapter,
         name: &str,
         token: &str,
         resources: Option<PathBuf>,
         logger: LogFn,
         logging_on: bool,
     ) -> Result<Instance, (LogFn, InstantiateError)> {
-        let own = match api {
-            Api::Fmi2 => guid(),
-            Api::Fmi3 => crate::fmi3::description::instantiation_token(),
-        };
+        let own = (adapter.token)();
         if token != own {
-            let msg = match api {
-                Api::Fmi2 => format!(
-                    "fmi2Instantiate: the GUID {token:?} is not this FMU's {own}: the model description and the binary do not belong together"
-                ),
-                Api::Fmi3 => format!(
-                    "fmi3InstantiateCoSimulation: the instantiation token {token:?} is not this FMU's {own}: the model description and the binary do not belong together"
-                ),
-            };
+            let msg = format!(
+                "{}: the {} {token:?} is not this FMU's {own}: the model description and the binary do not belong together",
+                adapter.instantiate, adapter.token_name
+            );
             return Err((logger, msg));
         }
         let vars = variables();
@@ -565,7 +480,7 @@ impl Instance {
             }
         }
         let mut inst = Instance {
-            api,
+            adapter,
             interface: Interface::CoSimulation,
             probe: (vec![0.0; n_vars], vec![0; (INT_VR.1 - INT_VR.0) as usize]),
             quiet: false,
@@ -607,10 +522,6 @@ impl Instance {
                     "fmi2Instantiate: the resource folder {} does not exist: profile files named in parameters cannot be found there",
                     r.display()
                 );
-                let msg = match api {
-                    Api::Fmi2 => msg,
-                    Api::Fmi3 => fmi3_words(&msg),
-                };
                 inst.log(Status::Warning, LOG_WARNING, &msg);
             }
         }
@@ -659,20 +570,29 @@ impl Instance {
         self.v.wear.clear();
     }
 
-    /// Log through the importer's logger; category index into [`LOG_CATEGORIES`]. An FMI 3.0
-    /// instance's messages name the FMI 3.0 functions and states ([`fmi3_words`]).
+    /// Log through the importer's logger; category index into [`LOG_CATEGORIES`]. The message,
+    /// written in FMI 2.0's words, goes out in the adapter's (`Adapter::words`).
     pub fn log(&self, status: Status, category: usize, msg: &str) {
         if self.log_on[category] {
-            match self.api {
+            match self.adapter.api {
                 Api::Fmi2 => (self.logger)(status, LOG_CATEGORIES[category].0, msg),
-                Api::Fmi3 => (self.logger)(status, LOG_CATEGORIES[category].0, &fmi3_words(msg)),
+                Api::Fmi3 => (self.logger)(
+                    status,
+                    LOG_CATEGORIES[category].0,
+                    &(self.adapter.words)(msg),
+                ),
             }
         }
     }
 
     /// The FMI version whose functions drive the instance.
     pub fn api(&self) -> Api {
-        self.api
+        self.adapter.api
+    }
+
+    /// Log that argument `what` of `func` is a NULL pointer; fmi2Error.
+    pub fn null_arg(&self, func: &str, what: &str) -> Status {
+        self.error(func, &format!("argument {what} is a NULL pointer"))
     }
 
     /// Log an error of `func` (always reported).
@@ -2338,19 +2258,4 @@ fn not_converged_message(
     }
     msg.push_str("; the last iterate is returned (status bit 4)");
     msg
-}
-
-#[cfg(test)]
-mod fmi3_words_tests {
-    use super::fmi3_words;
-
-    #[test]
-    fn names_are_translated_and_paths_are_not() {
-        let m = "fmi2DoStep: parameter wheelProfile = \"/data/fmi2Wheels/fmi2Worn.txt\": no file at /data/fmi2Wheels/fmi2Worn.txt (fmi2Error; state StepComplete, fmi2GetReal)";
-        assert_eq!(
-            fmi3_words(m),
-            "fmi3DoStep: parameter wheelProfile = \"/data/fmi2Wheels/fmi2Worn.txt\": no file at /data/fmi2Wheels/fmi2Worn.txt (fmi3Error; state StepMode, fmi3GetFloat64)"
-        );
-        assert_eq!(fmi3_words("ünïcode fmi2OK"), "ünïcode fmi3OK");
-    }
 }

@@ -6,5 +6,7 @@
 //! |---|---|
 //! | [`instance`] | the instance: state machine, values, patch tracking, wear accumulation, FMU state, model exchange, directional derivatives |
 //! | [`fmu_state`] | FMU states of both standards: get, set, free, serialise (checksummed), deserialise |
+//! | [`log`] | the log categories |
 pub(crate) mod fmu_state;
 pub mod instance;
+pub mod log;
