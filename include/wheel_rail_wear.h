@@ -716,7 +716,8 @@ int32_t wrw_model_evaluate(struct WrwModel *m, const struct WrwState *state, str
  * revolution and ω: the depth grows by it × |ω|·h/2π × `wear_scale` at each grid point, the
  * distance rolled by |speed|·h. Returns 1 when a profile update is now due by the
  * configuration's `profile_update` policy ([`wrw_model_profile_update`] makes it), 0 when not,
- * −1 on failure (no successful evaluation yet, `h` negative or not finite, `speed` not finite).
+ * −1 on failure (no successful evaluation yet, `h` negative or not finite, `speed` not finite,
+ * a depth beyond 1 m). After a failed [`wrw_model_profile_update`] an update stays due.
  *
  * # Safety
  * `m` is any pointer (looked up among the live models before use).

@@ -761,7 +761,8 @@ fn with_model(
 /// revolution and ω: the depth grows by it × |ω|·h/2π × `wear_scale` at each grid point, the
 /// distance rolled by |speed|·h. Returns 1 when a profile update is now due by the
 /// configuration's `profile_update` policy ([`wrw_model_profile_update`] makes it), 0 when not,
-/// −1 on failure (no successful evaluation yet, `h` negative or not finite, `speed` not finite).
+/// −1 on failure (no successful evaluation yet, `h` negative or not finite, `speed` not finite,
+/// a depth beyond 1 m). After a failed [`wrw_model_profile_update`] an update stays due.
 ///
 /// # Safety
 /// `m` is any pointer (looked up among the live models before use).
@@ -782,6 +783,15 @@ pub unsafe extern "C" fn wrw_model_wear_step(m: *mut WrwModel, h: f64, speed: f6
         let p = model.ev.params();
         let (scale, policy) = (p.wear_scale, p.profile_update);
         let (distance, depth) = (p.profile_update_distance, p.profile_update_depth);
+        // as the FMU: a step that would take the depth beyond its range (1 m) is refused
+        let limit = 1e3 * crate::boundary::variables::WEAR_DEPTH_RANGE.1;
+        let (largest, _) = model.wear.largest_after(model.wear.factor(h, scale), limit);
+        if largest.is_nan() || largest > limit {
+            return Err(format!(
+                "{F}: the step of {h} s would take the wear depth to {} m, beyond 1 m; nothing changed",
+                largest * 1e-3
+            ));
+        }
         model.wear.step(h, speed, scale);
         Ok(model.wear.update_due(policy, distance, depth) as i32)
     })

@@ -271,9 +271,9 @@ fn model_exchange_calls_are_checked() {
         to_continuous(&me);
         assert_eq!(fmi2SetTime(me.raw(), 2e-3), 0);
         assert_eq!(completed(&me).0, 0);
-        assert_eq!(fmi2SetTime(me.raw(), 1e-3), 3);
+        assert_eq!(fmi2SetTime(me.raw(), -1e-3), 3);
         assert!(
-            last().contains("before the last completed integrator step"),
+            last().contains("before the completed integrator step before the last one"),
             "{}",
             last()
         );
@@ -495,4 +495,99 @@ fn fmi3_model_exchange_and_derivatives() {
         );
         assert!(messages(&log).contains("nSeed = 1 for nKnowns = 2"));
     }
+}
+
+/// The review's cases: fmi2SetTime may go back to the completed step before the last one (not
+/// before it); fmi2Terminate from continuous-time mode accumulates the way since the last
+/// completed step; a derivative right after a state is restored into a fresh instance works, and
+/// a known listed twice adds its seeds; FMI 3.0 allows fmi3SetTime and fmi3EnterEventMode in
+/// continuous-time mode only.
+#[test]
+fn set_time_terminate_and_derivatives_after_a_restore() {
+    let log = Log::default();
+    let me = Fmu::new_me("me", &log);
+    assert_eq!(penetration_hertz(&me), 0);
+    assert_eq!(me.set_reals(&[(vr("ws.z"), -8e-5), (vr("ws.y"), 3e-3)]), 0);
+    assert_eq!(me.initialise(), 0);
+    to_continuous(&me);
+    let speed = me.get_reals(&[vr("speed")]).1[0];
+    for t in [1e-3, 2e-3] {
+        assert_eq!(set_time(&me, t), 0);
+        assert_eq!(completed(&me).0, 0);
+    }
+    // back within the last step: allowed; before the step before it: refused
+    assert_eq!(set_time(&me, 1.5e-3), 0, "{}", messages(&log));
+    assert_eq!(completed(&me).0, 0);
+    let d = me.get_reals(&[vr("distance")]).1[0];
+    assert!(
+        (d - 2e-3 * speed).abs() < 1e-12,
+        "{d}: nothing counted twice"
+    );
+    assert_eq!(set_time(&me, 0.9e-3), 3);
+    assert_eq!(set_time(&me, 3e-3), 0);
+    // SAFETY: a live instance.
+    assert_eq!(unsafe { fmi2Terminate(me.raw()) }, 0);
+    let d = me.get_reals(&[vr("distance")]).1[0];
+    assert!(
+        (d - 3e-3 * speed).abs() < 1e-12,
+        "{d}: the way to the end counted"
+    );
+
+    // a derivative on a state restored into a fresh instance
+    let c = Fmu::new("cs", &log);
+    assert_eq!(penetration_hertz(&c), 0);
+    assert_eq!(c.set_reals(&[(vr("ws.z"), -8e-5), (vr("ws.y"), 3e-3)]), 0);
+    assert_eq!(c.initialise(), 0);
+    let (u, k) = ([vr("left.Fy"), vr("left.Fz")], [vr("ws.y")]);
+    let want = c.derivative(&u, &k, &[2.0]);
+    assert_eq!(want.0, 0);
+    let fresh = Fmu::new("fresh", &log);
+    // SAFETY: live instances and their states.
+    unsafe {
+        let mut st = std::ptr::null_mut();
+        assert_eq!(fmi2GetFMUstate(c.raw(), &mut st), 0);
+        let mut n = 0;
+        assert_eq!(fmi2SerializedFMUstateSize(c.raw(), st, &mut n), 0);
+        let mut b = vec![0 as std::ffi::c_char; n];
+        assert_eq!(fmi2SerializeFMUstate(c.raw(), st, b.as_mut_ptr(), n), 0);
+        let mut st2 = std::ptr::null_mut();
+        assert_eq!(
+            fmi2DeSerializeFMUstate(fresh.raw(), b.as_ptr(), n, &mut st2),
+            0
+        );
+        assert_eq!(fmi2SetFMUstate(fresh.raw(), st2), 0);
+        fmi2FreeFMUstate(c.raw(), &mut st);
+        fmi2FreeFMUstate(fresh.raw(), &mut st2);
+    }
+    assert_eq!(fresh.derivative(&u, &k, &[2.0]), want, "{}", messages(&log));
+    // the same known twice: the seeds add
+    let twice = c.derivative(&u, &[k[0], k[0]], &[1.0, 1.0]);
+    for (a, b) in twice.1.iter().zip(&want.1) {
+        assert!((a - b).abs() <= 1e-6 * b.abs(), "{a} vs {b}");
+    }
+
+    // FMI 3.0: fmi3SetTime and fmi3EnterEventMode in continuous-time mode only
+    use wheel_rail_wear::fmi3::export::*;
+    let m3 = Fmu3::new_me("me3", &log);
+    assert_eq!(m3.initialise(), 0);
+    // SAFETY: a live instance.
+    unsafe {
+        assert_eq!(fmi3SetTime(m3.raw(), 0.0), 3);
+        assert_eq!(fmi3EnterEventMode(m3.raw()), 3);
+        let n = std::ptr::null_mut();
+        assert_eq!(
+            fmi3UpdateDiscreteStates(m3.raw(), n, n, n, n, n, std::ptr::null_mut()),
+            0
+        );
+        assert_eq!(fmi3EnterContinuousTimeMode(m3.raw()), 0);
+        assert_eq!(fmi3SetTime(m3.raw(), 1e-3), 0);
+        assert_eq!(fmi3EnterEventMode(m3.raw()), 0);
+    }
+    let cs3 = Fmu3::new("cs3", &log);
+    let mut count = 7usize;
+    // SAFETY: a live instance; a writable count.
+    assert_eq!(
+        unsafe { fmi3GetNumberOfContinuousStates(cs3.raw(), &mut count) },
+        3
+    );
 }

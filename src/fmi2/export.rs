@@ -172,16 +172,14 @@ pub unsafe extern "C" fn fmi2Instantiate(
         };
         match Instance::with_api(
             &super::ADAPTER,
+            interface,
             &shown,
             &guid,
             resources,
             log,
             logging_on != 0,
         ) {
-            Ok(mut inst) => {
-                inst.set_interface(interface);
-                handle::new(TAG, inst) as Component
-            }
+            Ok(inst) => handle::new(TAG, inst) as Component,
             Err((log, msg)) => fail(log, &msg),
         }
     }));

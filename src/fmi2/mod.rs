@@ -20,6 +20,6 @@ pub static ADAPTER: Adapter = Adapter {
     api: Api::Fmi2,
     token: description::guid,
     token_name: "GUID",
-    instantiate: "fmi2Instantiate",
+    instantiate: ["fmi2Instantiate", "fmi2Instantiate"],
     words: str::to_string,
 };

@@ -203,17 +203,15 @@ unsafe fn instantiate(
             .map(PathBuf::from);
         match Instance::with_api(
             &super::words::ADAPTER,
+            interface,
             &shown,
             &token,
             resources,
             log,
             logging_on,
         ) {
-            Ok(mut inst) => {
-                inst.set_interface(interface);
-                handle::new(TAG, inst) as Instance3
-            }
-            Err((log, msg)) => refuse(&log, &msg.replacen("fmi3InstantiateCoSimulation", func, 1)),
+            Ok(inst) => handle::new(TAG, inst) as Instance3,
+            Err((log, msg)) => refuse(&log, &msg),
         }
     }));
     r.unwrap_or_else(|p| {
@@ -349,7 +347,7 @@ pub unsafe extern "C" fn fmi3EnterInitializationMode(
 }
 
 /// Leave initialisation mode: reads the profiles, places the wheelset, evaluates the start
-/// state; the instance is then in Step Mode.
+/// state; the instance is then in Step Mode (co-simulation) or Event Mode (model exchange).
 ///
 /// # Safety
 /// `c` as in [`fmi3FreeInstance`].
@@ -1022,7 +1020,15 @@ unsupported_fns! {
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3EnterEventMode(c: Instance3) -> Status3 {
     // SAFETY: the caller's contract.
-    unsafe { call(c, "fmi3EnterEventMode", |i| i.enter_event_mode()) }
+    unsafe {
+        call(c, "fmi3EnterEventMode", |i| {
+            // FMI 3.0: from continuous-time mode only (FMI 2.0 also allows it in event mode)
+            if !i.model_exchange("fmi3EnterEventMode", allowed::CONT) {
+                return Status::Error;
+            }
+            i.enter_event_mode()
+        })
+    }
 }
 
 /// Model exchange: leave event mode for the integration.
@@ -1121,7 +1127,15 @@ pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3SetTime(c: Instance3, time: Float64) -> Status3 {
     // SAFETY: the caller's contract.
-    unsafe { call(c, "fmi3SetTime", |i| i.set_time(time)) }
+    unsafe {
+        call(c, "fmi3SetTime", |i| {
+            // FMI 3.0: in continuous-time mode only (FMI 2.0 also allows it in event mode)
+            if !i.model_exchange("fmi3SetTime", allowed::CONT) {
+                return Status::Error;
+            }
+            i.set_time(time)
+        })
+    }
 }
 
 macro_rules! no_states {
@@ -1170,6 +1184,9 @@ macro_rules! counts {
                 // SAFETY: the caller's contract.
                 unsafe {
                     call(c, F, |inst| {
+                        if !inst.model_exchange(F, allowed::ANY) {
+                            return Status::Error;
+                        }
                         if n.is_null() {
                             return null_arg(inst, F, "n");
                         }

@@ -9,7 +9,10 @@ pub static ADAPTER: Adapter = Adapter {
     api: Api::Fmi3,
     token: super::description::instantiation_token,
     token_name: "instantiation token",
-    instantiate: "fmi3InstantiateCoSimulation",
+    instantiate: [
+        "fmi3InstantiateCoSimulation",
+        "fmi3InstantiateModelExchange",
+    ],
     words: fmi3_words,
 };
 

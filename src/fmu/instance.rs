@@ -186,10 +186,17 @@ pub struct Adapter {
     pub token: fn() -> String,
     /// What the token is called in messages ("GUID", "instantiation token").
     pub token_name: &'static str,
-    /// The instantiation function named in messages.
-    pub instantiate: &'static str,
+    /// The instantiation functions named in messages: co-simulation, model exchange.
+    pub instantiate: [&'static str; 2],
     /// A message of the instance in the adapter's words.
     pub words: fn(&str) -> String,
+}
+
+impl Adapter {
+    /// The instantiation function of `interface`.
+    pub fn instantiate(&self, interface: Interface) -> &'static str {
+        self.instantiate[(interface == Interface::ModelExchange) as usize]
+    }
 }
 
 /// Wheel profile coordinate (m) within which a patch is taken to be the one of the last
@@ -314,15 +321,23 @@ pub struct Snapshot {
     /// Model exchange: the time up to which the wear and distance are accumulated (the last
     /// completed integrator step or event); co-simulation: the time.
     step_start: f64,
+    /// Model exchange: the completed step before that (fmi2SetTime may go back to it).
+    prev_step_start: f64,
+    /// Model exchange: the patch tracking of the last accepted point; in continuous-time mode
+    /// every evaluation numbers its patches from it (as `guess` for the warm start).
+    tracker_accepted: Tracker,
     /// Model exchange: a profile update is due, to be made at the next event.
     update_pending: bool,
+    /// Saved by a model-exchange instance (a state restores only into its own interface).
+    me: bool,
 }
 
 const STATE_MAGIC: &[u8; 8] = b"WRWFMU2\0";
 /// 3 since the load solves' warm start (the creep forces' vertical parts) is saved; 4 since it
 /// keeps the inputs' z and roll of the solve it starts from, the load roots' derivative gains and
 /// the loads, stiffnesses and arms that predict the next pose; 5 since it ends with a checksum.
-/// 6 since model exchange: the new states, the time the accumulation reached, a pending update.
+/// 6 since model exchange: the new states, the interface, the times the accumulation reached,
+/// the stage warm start and patch tracking, a pending update.
 const STATE_VERSION: u32 = 6;
 
 /// FNV-1a (64 bit) of `bytes`: the checksum a serialised state ends with. Every step is a
@@ -446,6 +461,7 @@ impl Instance {
     /// `resources` is the resource folder (none: profile files only by absolute path).
     pub fn with_api(
         adapter: &'static Adapter,
+        interface: Interface,
         name: &str,
         token: &str,
         resources: Option<PathBuf>,
@@ -456,7 +472,8 @@ impl Instance {
         if token != own {
             let msg = format!(
                 "{}: the {} {token:?} is not this FMU's {own}: the model description and the binary do not belong together",
-                adapter.instantiate, adapter.token_name
+                adapter.instantiate(interface),
+                adapter.token_name
             );
             return Err((logger, msg));
         }
@@ -481,7 +498,7 @@ impl Instance {
         }
         let mut inst = Instance {
             adapter,
-            interface: Interface::CoSimulation,
+            interface,
             probe: (vec![0.0; n_vars], vec![0; (INT_VR.1 - INT_VR.0) as usize]),
             quiet: false,
             name: name.to_string(),
@@ -512,14 +529,18 @@ impl Instance {
                 last_status: 0,
                 wear: WearState::new(WEAR_POINTS),
                 step_start: 0.0,
+                prev_step_start: 0.0,
+                tracker_accepted: Tracker::default(),
                 update_pending: false,
+                me: interface == Interface::ModelExchange,
             },
         };
         inst.set_start_values();
         if let Some(r) = &inst.resources {
             if !r.is_dir() {
                 let msg = format!(
-                    "fmi2Instantiate: the resource folder {} does not exist: profile files named in parameters cannot be found there",
+                    "{}: the resource folder {} does not exist: profile files named in parameters cannot be found there",
+                    inst.instantiate_name(),
                     r.display()
                 );
                 inst.log(Status::Warning, LOG_WARNING, &msg);
@@ -634,6 +655,7 @@ impl Instance {
     /// After a panic inside a call: log it and go to the Error state.
     pub fn on_panic(&mut self, func: &str, what: &str) {
         self.v.state = State::Error;
+        self.quiet = false;
         self.error(
             func,
             &format!("internal error (a Rust panic, caught at the FMI boundary): {what}; the instance is now in state Error (fmi2Reset recovers)"),
@@ -692,6 +714,7 @@ impl Instance {
         self.v.start_time = start;
         self.v.time = start;
         self.v.step_start = start;
+        self.v.prev_step_start = start;
         self.v.stop_time = stop;
         Status::Ok
     }
@@ -725,13 +748,21 @@ impl Instance {
             Interface::ModelExchange => State::EventMode,
         };
         self.v.step_start = self.v.time;
+        self.v.prev_step_start = self.v.time;
         status
     }
 
     /// fmi2Terminate.
     pub fn terminate(&mut self) -> Status {
-        if !self.allowed("fmi2Terminate", allowed::RUNNING) {
+        const F: &str = "fmi2Terminate";
+        if !self.allowed(F, allowed::RUNNING) {
             return Status::Error;
+        }
+        // model exchange: the wear and distance of the way since the last completed step
+        if self.v.state == State::ContinuousTimeMode {
+            if let Err(s) = self.complete_to_now(F) {
+                return s;
+            }
         }
         self.v.state = State::Terminated;
         Status::Ok
@@ -753,7 +784,10 @@ impl Instance {
         self.v.stop_time = None;
         self.v.last_status = 0;
         self.v.step_start = 0.0;
+        self.v.prev_step_start = 0.0;
         self.v.update_pending = false;
+        self.v.tracker_accepted = Tracker::default();
+        self.quiet = false;
         Status::Ok
     }
 
@@ -1098,6 +1132,10 @@ impl Instance {
                 self.v.reals[self.index.slot(wheel_vr(s, o.q))] = (o.get)(w);
             }
             self.v.ints[(VR_PATCHES[s] - INT_VR.0) as usize] = w.n_patches as i32;
+            if self.v.state == State::ContinuousTimeMode {
+                // numbered from the accepted point, not from the integrator's last trial stage
+                self.v.tracker.slots[s] = self.v.tracker_accepted.slots[s];
+            }
             let before = self.v.tracker.slots[s];
             let (slots, more) = self.v.tracker.assign(s, w);
             if more {
@@ -1144,6 +1182,9 @@ impl Instance {
         }
         self.v.last_status = status;
         self.v.ints[(VR_STATUS - INT_VR.0) as usize] = status as i32;
+        if self.v.state != State::ContinuousTimeMode {
+            self.v.tracker_accepted = self.v.tracker;
+        }
     }
 
     fn var_for(&self, func: &str, vr: u32, want: &str) -> Result<&Var, Status> {
@@ -1210,6 +1251,7 @@ impl Instance {
                 self.params_dirty = true;
                 self.v.dirty = true;
                 self.v.tracker = Tracker::default();
+                self.v.tracker_accepted = Tracker::default();
                 self.v.guess = None;
                 self.v.stage_guess = None;
                 self.clear_wear();
@@ -1491,6 +1533,7 @@ impl Instance {
         }
         self.v.time = t + h;
         self.v.step_start = self.v.time;
+        self.v.prev_step_start = self.v.time;
         if self.profile_update_due() {
             if let Err(s) = self.profile_update(F) {
                 return s;
@@ -1820,15 +1863,19 @@ impl Instance {
         f(&mut b, s.start_time);
         opt(&mut b, s.stop_time);
         f(&mut b, s.step_start);
+        f(&mut b, s.prev_step_start);
         b.push(s.update_pending as u8);
+        b.push(s.me as u8);
         b.push(s.dirty as u8);
         b.extend_from_slice(&s.last_status.to_le_bytes());
         for g in [&s.guess, &s.stage_guess] {
             write_guess(&mut b, g);
         }
-        for side in s.tracker.slots {
-            for x in side {
-                opt(&mut b, x);
+        for t in [&s.tracker, &s.tracker_accepted] {
+            for side in t.slots {
+                for x in side {
+                    opt(&mut b, x);
+                }
             }
         }
         for (k, v) in self.vars.iter().enumerate() {
@@ -1872,28 +1919,39 @@ impl Instance {
         if let Some(t) = s.stop_time {
             finite(&"the stop time", t)?;
         }
+        // (the time may lie before step_start: an integrator goes back within its last step)
         in_range(
             &"the time the accumulation reached",
             s.step_start,
-            -f64::MAX,
-            s.time,
+            s.start_time,
+            f64::MAX,
         )?;
-        let cs_only = s.state == State::StepComplete;
-        let me_only = matches!(s.state, State::EventMode | State::ContinuousTimeMode);
-        match self.interface {
-            Interface::CoSimulation if me_only => {
-                return Err(format!(
-                    "the state was saved by a model-exchange instance (state {}): this instance is a co-simulation one",
-                    s.state.name()
-                ));
-            }
-            Interface::ModelExchange if cs_only => {
-                return Err(format!(
-                    "the state was saved by a co-simulation instance (state {}): this instance is a model-exchange one",
-                    s.state.name()
-                ));
-            }
-            _ => {}
+        in_range(
+            &"the completed step before it",
+            s.prev_step_start,
+            s.start_time,
+            s.step_start.min(s.time),
+        )?;
+        let me_state = matches!(s.state, State::EventMode | State::ContinuousTimeMode);
+        if (s.me && s.state == State::StepComplete) || (!s.me && me_state) {
+            return Err(format!(
+                "state {} in a state of the other interface: not a state this FMU saved (corrupted?)",
+                s.state.name()
+            ));
+        }
+        if s.me != (self.interface == Interface::ModelExchange) {
+            let kind = |me: bool| {
+                if me {
+                    "model-exchange"
+                } else {
+                    "co-simulation"
+                }
+            };
+            return Err(format!(
+                "the state was saved by a {} instance: this instance is a {} one",
+                kind(s.me),
+                kind(!s.me)
+            ));
         }
         in_range(&"the last status", s.last_status as f64, 0.0, 65535.0)?;
         for g in s.guess.iter().chain(&s.stage_guess) {
@@ -1908,7 +1966,14 @@ impl Instance {
                 finite(&"a value of the solver's warm start", x)?;
             }
         }
-        for x in s.tracker.slots.iter().flatten().flatten() {
+        for x in s
+            .tracker
+            .slots
+            .iter()
+            .chain(&s.tracker_accepted.slots)
+            .flatten()
+            .flatten()
+        {
             finite(&"a patch tracker's yWheel", *x)?;
         }
         for (k, v) in self.vars.iter().enumerate() {
@@ -2004,15 +2069,19 @@ impl Instance {
         let start_time = r.f64()?;
         let stop_time = r.opt()?;
         let step_start = r.f64()?;
+        let prev_step_start = r.f64()?;
         let update_pending = r.u8()? != 0;
+        let me = r.u8()? != 0;
         let dirty = r.u8()? != 0;
         let last_status = r.u32()?;
         let guess = read_guess(&mut r)?;
         let stage_guess = read_guess(&mut r)?;
-        let mut tracker = Tracker::default();
-        for side in tracker.slots.iter_mut() {
-            for x in side.iter_mut() {
-                *x = r.opt()?;
+        let (mut tracker, mut tracker_accepted) = (Tracker::default(), Tracker::default());
+        for t in [&mut tracker, &mut tracker_accepted] {
+            for side in t.slots.iter_mut() {
+                for x in side.iter_mut() {
+                    *x = r.opt()?;
+                }
             }
         }
         let mut s = Snapshot {
@@ -2030,7 +2099,10 @@ impl Instance {
             last_status,
             wear: WearState::new(WEAR_POINTS),
             step_start,
+            prev_step_start,
+            tracker_accepted,
             update_pending,
+            me,
         };
         for (k, v) in self.vars.iter().enumerate() {
             match v.ty {

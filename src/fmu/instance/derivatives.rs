@@ -95,6 +95,11 @@ impl Instance {
             Ok(s) => s,
             Err(s) => return s,
         };
+        // a restored state's outputs stand without an evaluation: the model (its parameters, its
+        // wheels) may still be to build
+        if let Err(s) = self.ensure_model(func) {
+            return s;
+        }
         let x0 = self.input_state();
         let mut eps = f64::INFINITY;
         for (d, &v) in defs.iter().flatten().zip(seed) {
@@ -113,8 +118,10 @@ impl Instance {
         let (tracker, last_status) = (self.v.tracker, self.v.last_status);
         for sign in [1.0, -1.0] {
             let mut st = x0;
+            // a known listed twice adds its seeds
             for (d, &v) in defs.iter().flatten().zip(seed) {
-                (d.set)(&mut st, (d.get)(&x0) + sign * eps * v);
+                let x = (d.get)(&st);
+                (d.set)(&mut st, x + sign * eps * v);
             }
             let guess = self.v.guess;
             let Some(ev) = self.evaluator.as_mut() else {

@@ -44,19 +44,19 @@ pub struct EventInfo {
 }
 
 impl Instance {
-    /// Set the interface (at instantiation).
-    pub fn set_interface(&mut self, i: Interface) {
-        self.interface = i;
-    }
-
     /// The interface the instance serves.
     pub fn interface(&self) -> Interface {
         self.interface
     }
 
+    /// The instantiation function of this instance's standard and interface (for messages).
+    pub fn instantiate_name(&self) -> &'static str {
+        self.adapter.instantiate(self.interface)
+    }
+
     /// A model-exchange function on this instance: logs and refuses if it is a co-simulation one
     /// or the state does not allow `func`.
-    fn model_exchange(&self, func: &str, mask: u8) -> bool {
+    pub fn model_exchange(&self, func: &str, mask: u8) -> bool {
         if self.interface != Interface::ModelExchange {
             self.error(
                 func,
@@ -67,26 +67,27 @@ impl Instance {
         self.allowed(func, mask)
     }
 
-    /// fmi2SetTime: the time of the next evaluations (not before the last completed step, to a
-    /// round-off of 1e-9 relative).
+    /// fmi2SetTime: the time of the next evaluations: not before the completed step before the
+    /// last one (FMI 2.0 §3.2.3, FMI 3.0 `fmi3SetTime`: an integrator may go back within its last
+    /// step), to a round-off of 1e-9 relative.
     pub fn set_time(&mut self, t: f64) -> Status {
         const F: &str = "fmi2SetTime";
         if !self.model_exchange(F, allowed::EVENT | allowed::CONT) {
             return Status::Error;
         }
-        // an importer's sum of steps may fall short of its last completed time by round-off
-        let tol = 1e-9 * self.v.step_start.abs().max(1.0);
-        if !(t.is_finite() && t >= self.v.step_start - tol) {
+        // an importer's sum of steps may fall short of a completed time by round-off
+        let floor = self.v.prev_step_start;
+        let tol = 1e-9 * floor.abs().max(1.0);
+        if !(t.is_finite() && t >= floor - tol) {
             return self.error(
                 F,
                 &format!(
-                    "time = {t} s is not finite or before the last completed integrator step, {} s",
-                    self.v.step_start
+                    "time = {t} s is not finite or before the completed integrator step before the last one, {floor} s"
                 ),
             );
         }
         // the outputs do not depend on time itself: nothing to evaluate again
-        self.v.time = t.max(self.v.step_start);
+        self.v.time = t.max(floor);
         Status::Ok
     }
 
@@ -145,15 +146,19 @@ impl Instance {
     }
 
     /// Accumulate from the last completed step to the current time, at the current inputs.
-    fn complete_to_now(&mut self, func: &str) -> Result<Status, Status> {
+    pub(super) fn complete_to_now(&mut self, func: &str) -> Result<Status, Status> {
         let status = self.up_to_date(func)?;
-        // the accepted point's warm start starts the evaluations up to the next one
+        // the accepted point's warm start and patch numbering start the evaluations up to the
+        // next one
         self.v.guess = self.v.stage_guess;
+        self.v.tracker_accepted = self.v.tracker;
         let (t0, t) = (self.v.step_start, self.v.time);
         if t > t0 {
             self.advance(func, t0, t - t0)?;
+            self.v.prev_step_start = t0;
             self.v.step_start = t;
         }
+        // (a point at or before the last completed one lies within it: its wear is counted)
         Ok(status)
     }
 
