@@ -477,6 +477,13 @@ pub struct WheelsetModel {
     nh_last: [Option<(f64, f64, f64)>; 2],
     /// The load roots' derivative gains within the current solve ([`Inputs::root_gain`]).
     root_gain: [f64; 2],
+    /// The rigid wheelset's pose Newton (KP/RNHM) within the current solve: each wheel's
+    /// correction (mm) of its geometric effective arm, measured from the approach a roll step
+    /// left ([`Self::rigid_newton_step`]), whether it was initialised from [`Inputs::arms`], and
+    /// the roll of the last pose step taken without a change of the loads (its measurement).
+    arm_corr: [f64; 2],
+    arm_corr_init: bool,
+    last_roll_step: Option<f64>,
     /// The pose and rails of the current geometry when [`Self::geometry_at`] made it (a call with
     /// the same ones keeps it, its scans and `nh_last`).
     geo_key: (Pose, [RailDisplacement; 2]),
@@ -512,6 +519,9 @@ const MAX_OUTER: usize = 30;
 /// (a pose Newton does not settle, e.g. where a contact point jumps) each pass solves the pose
 /// fully, with the bracketed fallback.
 const INTERLEAVED_PASSES: usize = 12;
+/// The largest correction of a wheel's effective arm the pose Newton measures or carries over,
+/// relative to the arm ([`WheelsetModel::rigid_newton_step`]).
+const ARM_CORRECTION: f64 = 0.02;
 
 impl WheelsetModel {
     /// A model over an assembly, with buffers sized for the settings' grid.
@@ -537,6 +547,9 @@ impl WheelsetModel {
             nh: [[NhPatch::default(); MAX_PATCHES]; 2],
             nh_last: [None; 2],
             root_gain: [1.0; 2],
+            arm_corr: [0.0; 2],
+            arm_corr_init: false,
+            last_roll_step: None,
             geo_key: (Pose::default(), [RailDisplacement::default(); 2]),
             geo_valid: false,
             slots: [[0; MAX_PATCHES]; 2],
@@ -656,6 +669,9 @@ impl WheelsetModel {
         self.root_gain = inp
             .root_gain
             .map(|g| if g.is_finite() && g > 0.0 { g } else { 1.0 });
+        self.arm_corr = [0.0; 2];
+        self.arm_corr_init = false;
+        self.last_roll_step = None;
         let mut status = 0u32;
         let mut pose = inp.pose;
         if mode == LoadMode::RigidWheelset {
@@ -694,6 +710,9 @@ impl WheelsetModel {
         // whether this pass's pose was accepted, and the arms of its Newton step
         let mut pose_accepted = true;
         let mut newton_arms: Option<[f64; 2]> = None;
+        // whether the pass's approaches are roots (the normal solution there is the last
+        // evaluation); a KP/RNHM pose step is taken from estimates
+        let mut solved = true;
         self.est_load = match mode {
             LoadMode::Penetration => [0.0; 2],
             _ => [inp.loads[0].max(0.0), inp.loads[1].max(0.0)],
@@ -718,25 +737,28 @@ impl WheelsetModel {
                         inp.loads[0] - creep_vertical[0],
                         inp.loads[1] - creep_vertical[1],
                     ];
-                    // one Newton step of the pose per pass, the creep forces' vertical parts
-                    // updated after each (a warm solve needs two passes); where Newton does not
-                    // settle, the full solve with its bracketed fallback
+                    // one Newton step of the pose per pass (KP/RNHM: one evaluation per wheel
+                    // while the pose moves), the creep forces' vertical parts updated at each
+                    // accepted pose (a warm solve needs two passes); where Newton does not settle,
+                    // the full solve with its bracketed fallback
                     let step = if outer < INTERLEAVED_PASSES {
                         self.rigid_newton_step(pose, inp, &loads)
                     } else {
                         None
                     };
                     match step {
-                        Some((d, accepted, arms)) => {
+                        Some((d, accepted, arms, roots)) => {
                             approach = d;
                             pose_accepted = accepted;
                             newton_arms = Some(arms);
+                            solved = roots;
                         }
                         None => {
                             let (p, ok, d) = self.rigid_pose(pose, inp, &creep_vertical);
                             pose = p;
                             newton_arms = None;
                             pose_accepted = true;
+                            solved = true;
                             if !ok {
                                 status |= STATUS_NOT_CONVERGED;
                             }
@@ -745,7 +767,26 @@ impl WheelsetModel {
                     }
                 }
             }
-            self.normal_all(&approach);
+            if let (false, Some([al, ar])) = (pose_accepted, newton_arms)
+                && outer + 1 < MAX_OUTER
+                && mode == LoadMode::RigidWheelset
+            {
+                // the pose moves on: its normal solution and creep forces are not needed (the
+                // creep forces' vertical parts stay; they are updated at an accepted pose)
+                let dphi = (approach[1] - approach[0]) / (al + ar);
+                pose.z += -approach[0] - dphi * al;
+                pose.roll += dphi;
+                self.last_roll_step = Some(dphi);
+                continue;
+            }
+            // (the last pass of a solve that does not settle: the normal solution where each wheel
+            // was last evaluated)
+            let evaluated = if solved {
+                approach
+            } else {
+                [0, 1].map(|i| self.nh_last[i].map_or(approach[i], |(d, _, _)| d))
+            };
+            self.normal_all(&evaluated);
             if omega_mode == OmegaMode::FreeRolling {
                 // on success the patches already hold the solution at the returned ω
                 match self.free_rolling_omega(&pose, inp, omega) {
@@ -809,6 +850,7 @@ impl WheelsetModel {
                     let dphi = (d[1] - d[0]) / (al + ar);
                     pose.z += -d[0] - dphi * al;
                     pose.roll += dphi;
+                    self.last_roll_step = Some(dphi);
                 }
             }
             if outer + 1 == MAX_OUTER {
@@ -821,7 +863,12 @@ impl WheelsetModel {
             self.result.wheels[i].root_gain = self.root_gain[i];
             self.result.wheels[i].stiffness =
                 self.nh_last[i].map_or(0.0, |(_, _, df)| df * self.root_gain[i]);
-            self.result.wheels[i].arm = self.effective_arm(i, &pose, approach[i]);
+            self.result.wheels[i].arm = self.effective_arm(i, &pose, approach[i])
+                + if self.settings.model != ContactModel::Hertz && mode == LoadMode::RigidWheelset {
+                    self.arm_corr[i]
+                } else {
+                    0.0
+                };
             if self.result.wheels[i].n >= 2 {
                 status |= STATUS_TWO_POINT;
             }
@@ -1371,26 +1418,120 @@ impl WheelsetModel {
 
     /// One Newton step of [`Self::rigid_pose`] from `pose`: the geometry there and each wheel's
     /// approach d to its load; returns d, whether `pose` is accepted (both |d| within the pose
-    /// tolerance) and the wheels' effective arms (mm) for the step to the next pose. `None` where a
+    /// tolerance), the wheels' effective arms (mm) for the step to the next pose and whether d are
+    /// the roots (the normal solution at d is then each wheel's last evaluation). `None` where a
     /// wheel's approach is not found or the arms do not separate the wheels.
+    ///
+    /// KP/RNHM: each wheel is evaluated once, at the last evaluated approach on this geometry (0 on
+    /// a new one), and its approach estimated from there by the root's first Newton step
+    /// ([`Self::approach_estimate`]); only an accepted pose completes the roots. A pose that moves
+    /// on costs one evaluation per wheel, not a root. The effective arms carry a correction
+    /// measured from the approaches a roll step leaves (a secant update of the pose Newton's
+    /// Jacobian: a roll also slides the wheel's section across its rail, which a vertical
+    /// approach does not), started from the previous step's ([`Inputs::arms`]), so that the next
+    /// pose carries the loads to the load tolerance at its first evaluation.
     fn rigid_newton_step(
         &mut self,
         pose: Pose,
         inp: &Inputs,
         loads: &[f64; 2],
-    ) -> Option<([f64; 2], bool, [f64; 2])> {
+    ) -> Option<([f64; 2], bool, [f64; 2], bool)> {
         self.geometry_at(&pose, inp);
-        let dl = self.wheel_approach(0, loads[0])?;
-        let dr = self.wheel_approach(1, loads[1])?;
         let tol = self.pose_tolerance();
-        let (al, ar) = (
-            self.effective_arm(0, &pose, dl),
-            self.effective_arm(1, &pose, dr),
-        );
-        if (al + ar).abs() < 100.0 || !(al + ar).is_finite() {
+        let roll_step = self.last_roll_step.take();
+        if self.settings.model == ContactModel::Hertz {
+            let dl = self.wheel_approach(0, loads[0])?;
+            let dr = self.wheel_approach(1, loads[1])?;
+            let (al, ar) = (
+                self.effective_arm(0, &pose, dl),
+                self.effective_arm(1, &pose, dr),
+            );
+            if (al + ar).abs() < 100.0 || !(al + ar).is_finite() {
+                return None;
+            }
+            return Some(([dl, dr], dl.abs() < tol && dr.abs() < tol, [al, ar], true));
+        }
+        let (mut d, roots) = match (
+            self.approach_estimate(0, loads[0]),
+            self.approach_estimate(1, loads[1]),
+        ) {
+            (Some((dl, cl)), Some((dr, cr))) => ([dl, dr], [cl, cr]),
+            _ => (
+                [
+                    self.wheel_approach(0, loads[0])?,
+                    self.wheel_approach(1, loads[1])?,
+                ],
+                [true; 2],
+            ),
+        };
+        let geo_arms = [
+            self.effective_arm(0, &pose, d[0]),
+            self.effective_arm(1, &pose, d[1]),
+        ];
+        let bounded = |c: f64, a: f64| c.is_finite() && c.abs() <= ARM_CORRECTION * a.abs();
+        if !self.arm_corr_init {
+            self.arm_corr_init = true;
+            for i in 0..2 {
+                let c = inp.arms[i] - geo_arms[i];
+                self.arm_corr[i] = if bounded(c, geo_arms[i]) { c } else { 0.0 };
+            }
+        } else if let Some(dphi) = roll_step
+            && dphi.abs() > 1e-12
+        {
+            // the approaches left after the roll step dφ: d_L = dφ (a_L − a_L,used),
+            // d_R = −dφ (a_R − a_R,used)
+            let sign = [1.0, -1.0];
+            for i in 0..2 {
+                let c = self.arm_corr[i] + sign[i] * d[i] / dphi;
+                if bounded(c, geo_arms[i]) {
+                    self.arm_corr[i] = c;
+                }
+            }
+        }
+        let arms = [
+            geo_arms[0] + self.arm_corr[0],
+            geo_arms[1] + self.arm_corr[1],
+        ];
+        if (arms[0] + arms[1]).abs() < 100.0 || !(arms[0] + arms[1]).is_finite() {
             return None;
         }
-        Some(([dl, dr], dl.abs() < tol && dr.abs() < tol, [al, ar]))
+        let accepted = d[0].abs() < tol && d[1].abs() < tol;
+        if !accepted {
+            return Some((d, false, arms, roots[0] && roots[1]));
+        }
+        for i in 0..2 {
+            if !roots[i] {
+                d[i] = self.wheel_approach(i, loads[i])?;
+            }
+        }
+        Some((d, d[0].abs() < tol && d[1].abs() < tol, arms, true))
+    }
+
+    /// KP/RNHM: wheel i's vertical approach to `load` from one evaluation at the last evaluated
+    /// approach on this geometry (0 on a new one): (d, true) when that evaluation meets the load
+    /// (d is its approach), else (the first Newton step of [`kp::warm_root`] from it, false) — not
+    /// evaluated. `None` where the wheel does not carry load there (the full root is needed).
+    fn approach_estimate(&mut self, i: usize, load: f64) -> Option<(f64, bool)> {
+        let d0 = self.geo[i]
+            .candidates()
+            .iter()
+            .filter(|c| c.normal[2] > 1e-6)
+            .map(|c| c.gap / c.normal[2])
+            .fold(f64::INFINITY, f64::min);
+        if !(d0 < -1e-6 && load > 0.0) {
+            return None;
+        }
+        let tol = self.settings.solve.load;
+        let x0 = self.nh_last[i].map_or(0.0, |(d, _, _)| d);
+        let (v0, dv0) = self.wheel_vertical(i, x0);
+        if !(v0 > 0.0 && dv0 > 0.0 && v0.is_finite() && dv0.is_finite()) {
+            return None;
+        }
+        if (v0 - load).abs() <= tol * load {
+            return Some((x0, true));
+        }
+        let x = kp::warm_step(v0, dv0, load, x0, self.root_gain[i]);
+        (x.is_finite() && x > d0).then_some((x, false))
     }
 
     /// Newton iterations of [`Self::rigid_pose`]; `None` if not converged in `iterations`.

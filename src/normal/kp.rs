@@ -321,6 +321,10 @@ pub fn warm_root(
     } else {
         1.0
     };
+    debug_assert_eq!(
+        (x0 - f0 / (slope0 * gain)).to_bits(),
+        warm_step(v0, dv0, target, x0, gain).to_bits()
+    );
     // bracket ends: (x, φ) with φ < 0 (lo) and φ > 0 (hi)
     let first_contact = (x_lo < x0).then_some((x_lo, -t23));
     let (mut lo, mut hi) = if f0 < 0.0 {
@@ -375,6 +379,22 @@ pub fn warm_root(
         };
     }
     None
+}
+
+/// The first Newton step of [`warm_root`] from x0, where f = `v0` > 0 with the derivative
+/// estimate `dv0` (times `gain`), toward `target`: the same arithmetic, so the same value bit for
+/// bit (a caller that estimates the root from one evaluation and later completes it with
+/// [`warm_root`] evaluates there).
+pub fn warm_step(v0: f64, dv0: f64, target: f64, x0: f64, gain: f64) -> f64 {
+    let t23 = target.powf(2.0 / 3.0);
+    let f0 = v0.max(0.0).powf(2.0 / 3.0) - t23;
+    let slope0 = 2.0 / 3.0 * v0.powf(-1.0 / 3.0) * dv0;
+    let gain = if gain.is_finite() && gain > 0.0 {
+        gain
+    } else {
+        1.0
+    };
+    x0 - f0 / (slope0 * gain)
 }
 
 #[cfg(test)]
