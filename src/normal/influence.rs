@@ -73,15 +73,27 @@ pub fn pressure_integral(grid: &PatchGrid, x0: f64, y0: f64) -> f64 {
         let (cx, cy) = (dx * dx / 24.0, dy * dy / 24.0);
         let mut sum = 0.0;
         if y2 >= near2 {
-            // the whole strip is far: midpoint rule with the second-order correction
-            for (k, &pk) in p.iter().enumerate() {
-                let x = st.x(k) - x0;
+            // the whole strip is far: midpoint rule with the second-order correction, two
+            // elements at a time (two partial sums: the pairs vectorise)
+            let far = |k: usize, pk: f64| {
+                let x = st.x_lead - (k as f64 + 0.5) * dx - x0;
                 let x2 = x * x;
                 let r2 = x2 + y2;
                 let inv_r = 1.0 / r2.sqrt();
                 let inv_r2 = inv_r * inv_r;
                 let corr = (cx * (2.0 * x2 - y2) + cy * (2.0 * y2 - x2)) * inv_r2 * inv_r2;
-                sum += pk * inv_r * (1.0 + corr);
+                pk * inv_r * (1.0 + corr)
+            };
+            let pairs = p.chunks_exact(2);
+            let rest = pairs.remainder();
+            let mut lanes = [0.0f64; 2];
+            for (m, pk) in pairs.enumerate() {
+                lanes[0] += far(2 * m, pk[0]);
+                lanes[1] += far(2 * m + 1, pk[1]);
+            }
+            sum = lanes[0] + lanes[1];
+            if let [pk] = rest {
+                sum += far(p.len() - 1, *pk);
             }
             total += sum * da;
         } else {
