@@ -471,6 +471,9 @@ pub struct WheelsetModel {
     /// Per wheel and candidate slot: the lateral scan of the undeformed distance (KP/RNHM).
     scans: [[LateralScan; MAX_PATCHES]; 2],
     scan_ready: [[bool; MAX_PATCHES]; 2],
+    /// Per wheel and slot: the scan holds the samples of the previous geometry of this solve,
+    /// barely moved from the current one ([`LateralScan::reset_near`]).
+    scan_near: [[bool; MAX_PATCHES]; 2],
     nh: [[NhPatch; MAX_PATCHES]; 2],
     /// The last non-Hertzian evaluation of each wheel on the current geometry: (d, force,
     /// derivative). A load solve's last evaluation is at the approach the normal solve then needs.
@@ -519,6 +522,15 @@ const MAX_OUTER: usize = 30;
 /// (a pose Newton does not settle, e.g. where a contact point jumps) each pass solves the pose
 /// fully, with the bracketed fallback.
 const INTERLEAVED_PASSES: usize = 12;
+/// A pose whose wheels moved by less than this (mm: |Δz| + [`NEAR_ARM`]·|Δroll|) from the last
+/// geometry's, at the same lateral position, yaw and rails, where a contact point lies within
+/// [`NEAR_POINT_MM`] of where it was, samples the scan of that point from the last one's samples
+/// ([`LateralScan::reset_near`]: the same roots from closer starts).
+const NEAR_POSE_MM: f64 = 1e-3;
+/// See [`NEAR_POSE_MM`] (mm of wheel profile coordinate).
+const NEAR_POINT_MM: f64 = 0.1;
+/// A lever (mm) longer than a wheel's lateral distance from the wheelset centre.
+const NEAR_ARM: f64 = 1000.0;
 /// The largest correction of a wheel's effective arm the pose Newton measures or carries over,
 /// relative to the arm ([`WheelsetModel::rigid_newton_step`]).
 const ARM_CORRECTION: f64 = 0.02;
@@ -544,6 +556,7 @@ impl WheelsetModel {
             fs_blend: std::array::from_fn(|_| std::array::from_fn(|_| res())),
             scans: std::array::from_fn(|_| std::array::from_fn(|_| LateralScan::new())),
             scan_ready: [[false; MAX_PATCHES]; 2],
+            scan_near: [[false; MAX_PATCHES]; 2],
             nh: [[NhPatch::default(); MAX_PATCHES]; 2],
             nh_last: [None; 2],
             root_gain: [1.0; 2],
@@ -971,8 +984,8 @@ impl WheelsetModel {
                     let (sw, w) = if hertz || !scan.is_valid() {
                         (s_c + st.y, st.dy)
                     } else {
-                        let a = grid_ref.s_at(scan.at(st.y - 0.5 * st.dy).y_wheel);
-                        let b = grid_ref.s_at(scan.at(st.y + 0.5 * st.dy).y_wheel);
+                        let a = grid_ref.s_at(scan.y_wheel_at(st.y - 0.5 * st.dy));
+                        let b = grid_ref.s_at(scan.y_wheel_at(st.y + 0.5 * st.dy));
                         (0.5 * (a + b), (b - a).abs())
                     };
                     s_lo = s_lo.min(sw - 0.5 * w);
@@ -1075,10 +1088,27 @@ impl WheelsetModel {
             return;
         }
         self.wheel_z = [0.0; 2];
+        // a load solve's next pose, barely moved from the last one (z and roll by less than
+        // NEAR_POSE_MM at the wheels): a contact point found where it was keeps its scan's
+        // samples as the warm starts of the new one's
+        let (p0, rails0) = self.geo_key;
+        let near = self.geo_valid
+            && rails0 == inp.rails
+            && p0.y == pose.y
+            && p0.yaw == pose.yaw
+            && (pose.z - p0.z).abs() + NEAR_ARM * (pose.roll - p0.roll).abs() < NEAR_POSE_MM;
         for side in Side::BOTH {
             let i = side.index();
+            let before: [Option<f64>; MAX_PATCHES] =
+                std::array::from_fn(|k| self.geo[i].candidates().get(k).map(|c| c.y_wheel));
             self.asm
                 .wheel_geometry(side, pose, &inp.rails[i], &mut self.geo[i]);
+            // a candidate where it was: its scan (if started) is the last pose's
+            let cands = self.geo[i].candidates();
+            self.scan_near[i] = std::array::from_fn(|k| {
+                near && self.scan_ready[i][k]
+                    && matches!((before[k], cands.get(k)), (Some(y), Some(c)) if (c.y_wheel - y).abs() < NEAR_POINT_MM)
+            });
             for (k, c) in self.geo[i].candidates().iter().enumerate() {
                 self.shapes[i][k] = HertzShape::from_curvatures(c.a_curv, floored_b(c));
             }
@@ -1122,6 +1152,7 @@ impl WheelsetModel {
             for (k, c) in self.geo[i].candidates().iter().enumerate() {
                 self.shapes[i][k] = HertzShape::from_curvatures(c.a_curv, floored_b(c));
             }
+            self.scan_near[i] = [false; MAX_PATCHES];
             self.scan_ready[i] = [false; MAX_PATCHES];
             self.nh_last[i] = None;
         }
@@ -1145,7 +1176,12 @@ impl WheelsetModel {
         let d_est = if d_est > 1e-6 { d_est } else { 1e-3 };
         let b = floored_b(c).max(1e-9);
         let ds = ((d_est / b).sqrt() / 12.0).clamp(0.01, 2.0);
-        if self.scans[i][k].reset_at(&self.geo[i], &self.asm, k, ds, d_est) {
+        let started = if self.scan_near[i][k] {
+            self.scans[i][k].reset_near(&self.geo[i], &self.asm, k, ds, d_est)
+        } else {
+            self.scans[i][k].reset_at(&self.geo[i], &self.asm, k, ds, d_est)
+        };
+        if started {
             // sample the expected region at once, so that the scan's step (which doubles when a
             // wide, conformal patch needs more room) follows from the geometry, not from the
             // order of the load iteration
@@ -1213,7 +1249,7 @@ impl WheelsetModel {
             // one patch per run: a contact point inside (or a run overlapping) the run of a deeper
             // one belongs to that patch
             let (lo, hi, _) = kp::run_edges(scan, eps * delta);
-            let (ya, yb) = (scan.at(lo).y_wheel, scan.at(hi).y_wheel);
+            let (ya, yb) = (scan.y_wheel_at(lo), scan.y_wheel_at(hi));
             let iv = (ya.min(yb), ya.max(yb));
             let yk = geo.candidates()[k].y_wheel;
             if taken[..n_taken]

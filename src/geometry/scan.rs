@@ -122,6 +122,26 @@ impl ScanPoint {
     }
 }
 
+/// Four samples and their interpolation weights at one position ([`LateralScan::stencil`]).
+struct Stencil<'a> {
+    w: [f64; 4],
+    p: [&'a ScanPoint; 4],
+    /// A scan of one sample: its values as they are.
+    single: bool,
+}
+
+impl Stencil<'_> {
+    /// One field interpolated: [`ScanPoint::combine`]'s arithmetic, bit for bit.
+    #[inline(always)]
+    fn field(&self, g: fn(&ScanPoint) -> f64) -> f64 {
+        if self.single {
+            return g(self.p[0]);
+        }
+        let (w, p) = (&self.w, &self.p);
+        w[0] * g(p[0]) + w[1] * g(p[1]) + w[2] * g(p[2]) + w[3] * g(p[3])
+    }
+}
+
 /// An edge of a run of the scan (see [`LateralScan::edge`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Edge {
@@ -161,6 +181,9 @@ pub struct LateralScan {
     ended: [bool; 2],
     capped: bool,
     coarsened: usize,
+    /// The sample range of the scan before [`Self::reset_near`], whose samples (still in the
+    /// buffer until the new scan overwrites them) warm-start the new ones.
+    prior: Option<(usize, usize)>,
     valid: bool,
     /// Counts the changes of the samples (a new scan, samples added, the step coarsened): the key
     /// of `edges`.
@@ -168,6 +191,10 @@ pub struct LateralScan {
     /// The last edge found on each side (left, right) with its key (revision, slide, threshold):
     /// the models ask for the same run several times per evaluation.
     edges: std::cell::Cell<[Option<EdgeMemo>; 2]>,
+    /// h̃ at the sample positions at the current slide, as the edge searches walk them (NaN where
+    /// not yet computed), with its key (revision, slide bits): the preliminary and the final run
+    /// of a model walk the same samples.
+    nodes: std::cell::RefCell<(u64, u64, Vec<f64>)>,
 }
 
 /// The range of reduction factors ε the models use with a threshold ε δ (KP 0.55, RNHM's ε_H in
@@ -218,9 +245,11 @@ impl LateralScan {
             ended: [true; 2],
             capped: false,
             coarsened: 0,
+            prior: None,
             valid: false,
             revision: 0,
             edges: std::cell::Cell::new([None; 2]),
+            nodes: std::cell::RefCell::new((u64::MAX, 0, vec![f64::NAN; 2 * SCAN_SIDE + 1])),
         }
     }
 
@@ -258,8 +287,45 @@ impl LateralScan {
         ok
     }
 
+    /// [`Self::reset_at`] on a geometry barely moved from the one of this scan's last start (a
+    /// load solve's next pose), for the same candidate: each strip's solve starts from the
+    /// solution of the same sample of the last scan, not from the neighbouring strip's (the same
+    /// roots, in fewer Newton steps).
+    pub fn reset_near(
+        &mut self,
+        geo: &WheelGeometry,
+        asm: &Assembly,
+        k: usize,
+        ds: f64,
+        approach: f64,
+    ) -> bool {
+        let prior =
+            (self.valid && self.k == k && self.coarsened == 0 && (self.ds / ds - 1.0).abs() < 1e-2)
+                .then_some((self.lo, self.hi));
+        let ok = self.reset_at(geo, asm, k, ds, approach);
+        self.prior = if ok { prior } else { None };
+        ok
+    }
+
+    /// The warm start of the strip at sample index `j` on side `side`: the last scan's sample
+    /// there ([`Self::reset_near`]) or the running one (the neighbouring strip's solution).
+    #[inline]
+    fn warm_for(&mut self, side: usize, j: usize) {
+        if let Some((lo, hi)) = self.prior
+            && j >= lo
+            && j <= hi
+        {
+            let p = &self.pts[j];
+            self.warm[side] = StripWarm {
+                y_wheel: p.y_wheel,
+                y_rail: p.y_rail,
+            };
+        }
+    }
+
     fn start(&mut self, geo: &WheelGeometry, asm: &Assembly, k: usize, ds: f64, lift: f64) -> bool {
         self.revision += 1;
+        self.prior = None;
         self.valid = false;
         self.lo = SCAN_SIDE;
         self.hi = SCAN_SIDE;
@@ -340,6 +406,7 @@ impl LateralScan {
                 continue;
             }
             let s = (self.hi + 1 - SCAN_SIDE) as f64 * self.ds;
+            self.warm_for(1, self.hi + 1);
             match geo.strip_gap_one_at(asm, self.k, s, self.lift, &mut self.warm[1]) {
                 Some(g) if g.h.is_finite() => {
                     self.hi += 1;
@@ -368,6 +435,7 @@ impl LateralScan {
                 continue;
             }
             let s = -((SCAN_SIDE - (self.lo - 1)) as f64) * self.ds;
+            self.warm_for(0, self.lo - 1);
             match geo.strip_gap_one_at(asm, self.k, s, self.lift, &mut self.warm[0]) {
                 Some(g) if g.h.is_finite() => {
                     self.lo -= 1;
@@ -441,6 +509,7 @@ impl LateralScan {
             return false;
         }
         self.coarsened += 1;
+        self.prior = None;
         let c = SCAN_SIDE;
         // right side: new index c + i ← old c + 2i
         let n_r = (self.hi - c) / 2;
@@ -592,32 +661,127 @@ impl LateralScan {
         )
     }
 
+    /// [`Self::weights`] and the weights of the interpolant's slope d/ds (0 outside the sampled
+    /// range, where the interpolant is held constant).
+    #[inline]
+    fn weights_slope(&self, s: f64) -> ([f64; 4], [f64; 4], [usize; 4]) {
+        let u0 = s / self.ds + SCAN_SIDE as f64;
+        let u = u0.clamp(self.lo as f64, self.hi as f64);
+        let mut i = u as usize;
+        if i >= self.hi {
+            i = self.hi - 1;
+        }
+        let t = u - i as f64;
+        let i0 = if i > self.lo { i - 1 } else { i };
+        let i3 = if i + 2 <= self.hi { i + 2 } else { i + 1 };
+        let (t2, t3) = (t * t, t * t * t);
+        let h00 = 2.0 * t3 - 3.0 * t2 + 1.0;
+        let h10 = t3 - 2.0 * t2 + t;
+        let h01 = -2.0 * t3 + 3.0 * t2;
+        let h11 = t3 - t2;
+        let c1 = if i > self.lo { 0.5 } else { 1.0 };
+        let c2 = if i + 2 <= self.hi { 0.5 } else { 1.0 };
+        let k = if u == u0 { 1.0 / self.ds } else { 0.0 };
+        let d00 = (6.0 * t2 - 6.0 * t) * k;
+        let d10 = (3.0 * t2 - 4.0 * t + 1.0) * k;
+        let d01 = (-6.0 * t2 + 6.0 * t) * k;
+        let d11 = (3.0 * t2 - 2.0 * t) * k;
+        (
+            [-h10 * c1, h00 - h11 * c2, h01 + h10 * c1, h11 * c2],
+            [-d10 * c1, d00 - d11 * c2, d01 + d10 * c1, d11 * c2],
+            [i0, i, i + 1, i3],
+        )
+    }
+
+    /// h̃ at `s` (as [`Self::h_at`], to rounding) and its slope dh̃/ds.
+    fn h_slope_at(&self, s: f64) -> (f64, f64) {
+        if self.hi == self.lo {
+            return (self.h_at(s), 0.0);
+        }
+        let p = &self.pts;
+        let comb = |w: &[f64; 4], i: &[usize; 4], g: fn(&ScanPoint) -> f64| {
+            w[0] * g(&p[i[0]]) + w[1] * g(&p[i[1]]) + w[2] * g(&p[i[2]]) + w[3] * g(&p[i[3]])
+        };
+        if self.tau == 0.0 {
+            let (w, dw, i) = self.weights_slope(s);
+            return (comb(&w, &i, |q| q.h), comb(&dw, &i, |q| q.h));
+        }
+        let (w, dw, i) = self.weights_slope(s);
+        let (r, dr) = (comb(&w, &i, |q| q.rail_n), comb(&dw, &i, |q| q.rail_n));
+        let (w, dw, i) = self.weights_slope(s - self.tau);
+        let wheel = |q: &ScanPoint| q.rail_n + q.h;
+        let (wv, dwv) = (
+            comb(&w, &i, |q| q.rail_n) + comb(&w, &i, |q| q.h),
+            comb(&dw, &i, wheel),
+        );
+        (wv - r - self.origin_h, dwv - dr)
+    }
+
     /// One field of [`Self::sampled_at`] (the same arithmetic, so the same value bit for bit).
     #[inline]
     fn sampled_field(&self, s: f64, g: fn(&ScanPoint) -> f64) -> f64 {
+        self.stencil(s).field(g)
+    }
+
+    /// The samples and weights [`Self::sampled_at`] combines at `s`, for reading several of its
+    /// fields with the weights computed once.
+    #[inline]
+    fn stencil(&self, s: f64) -> Stencil<'_> {
         if self.hi == self.lo {
-            return g(&self.pts[self.lo]);
+            let p = &self.pts[self.lo];
+            return Stencil {
+                w: [0.0, 1.0, 0.0, 0.0],
+                p: [p; 4],
+                single: true,
+            };
         }
         let (w, [i0, i1, i2, i3]) = self.weights(s);
         let p = &self.pts;
-        w[0] * g(&p[i0]) + w[1] * g(&p[i1]) + w[2] * g(&p[i2]) + w[3] * g(&p[i3])
+        Stencil {
+            w,
+            p: [&p[i0], &p[i1], &p[i2], &p[i3]],
+            single: false,
+        }
     }
 
     /// [`Self::at`]`(s)`'s (h, x, a_curv) — the strip of a KP patch — from the fields they need.
     pub fn strip_at(&self, s: f64) -> (f64, f64, f64) {
         if self.tau == 0.0 {
-            return (
-                self.sampled_field(s, |q| q.h),
-                self.sampled_field(s, |q| q.x),
-                self.sampled_field(s, |q| q.a_curv),
-            );
+            let q = self.stencil(s);
+            return (q.field(|q| q.h), q.field(|q| q.x), q.field(|q| q.a_curv));
         }
-        let w = s - self.tau;
+        let r_n = self.sampled_field(s, |q| q.rail_n);
+        let w = self.stencil(s - self.tau);
+        let (w_n, w_h) = (w.field(|q| q.rail_n), w.field(|q| q.h));
         (
-            self.h_at(s),
-            self.sampled_field(w, |q| q.x),
-            self.sampled_field(w, |q| q.a_curv),
+            w_n + w_h - r_n - self.origin_h,
+            w.field(|q| q.x),
+            w.field(|q| q.a_curv),
         )
+    }
+
+    /// [`Self::at`]`(s).y_wheel`: the wheel profile coordinate of the strip at `s`.
+    pub fn y_wheel_at(&self, s: f64) -> f64 {
+        self.sampled_field(s - self.tau, |q| q.y_wheel)
+    }
+
+    /// [`Self::at`]`(s).a_curv`: the longitudinal gap curvature of the strip at `s`.
+    pub fn a_curv_at(&self, s: f64) -> f64 {
+        self.sampled_field(s - self.tau, |q| q.a_curv)
+    }
+
+    /// [`Self::at`]`(s)`'s (dz, h): the mean surface's offset and the undeformed distance of the
+    /// strip at `s`.
+    pub fn dz_h_at(&self, s: f64) -> (f64, f64) {
+        if self.tau == 0.0 {
+            let q = self.stencil(s);
+            return (q.field(|q| q.dz), q.field(|q| q.h));
+        }
+        let r_n = self.sampled_field(s, |q| q.rail_n);
+        let w = self.stencil(s - self.tau);
+        let (w_n, w_h) = (w.field(|q| q.rail_n), w.field(|q| q.h));
+        let h = w_n + w_h - r_n - self.origin_h;
+        (r_n - self.origin_rn + 0.5 * h, h)
     }
 
     /// [`Self::at`]`(s).angle`: the local contact angle of the rail at `s`.
@@ -631,12 +795,8 @@ impl LateralScan {
             return self.sampled_field(s, |q| q.h);
         }
         let r_n = self.sampled_field(s, |q| q.rail_n);
-        let w = s - self.tau;
-        let (w_n, w_h) = (
-            self.sampled_field(w, |q| q.rail_n),
-            self.sampled_field(w, |q| q.h),
-        );
-        w_n + w_h - r_n - self.origin_h
+        let w = self.stencil(s - self.tau);
+        w.field(|q| q.rail_n) + w.field(|q| q.h) - r_n - self.origin_h
     }
 
     /// The edge of the run of h̃ < `threshold` (at the current approach) that contains the initial
@@ -659,11 +819,24 @@ impl LateralScan {
 
     /// The search of [`Self::edge`].
     fn find_edge(&self, threshold: f64, dir: i32) -> Edge {
-        let h_of = |j: usize| {
+        let mut nodes = self.nodes.borrow_mut();
+        let key = (self.revision, self.tau.to_bits());
+        if (nodes.0, nodes.1) != key {
+            nodes.0 = key.0;
+            nodes.1 = key.1;
+            nodes.2.iter_mut().for_each(|v| *v = f64::NAN);
+        }
+        let mut h_of = |j: usize| {
             if self.tau == 0.0 {
-                self.pts[j].h
+                return self.pts[j].h;
+            }
+            let v = nodes.2[j];
+            if v.is_nan() {
+                let v = self.h_at(self.pts[j].s);
+                nodes.2[j] = v;
+                v
             } else {
-                self.h_at(self.pts[j].s)
+                v
             }
         };
         let c = SCAN_SIDE;
@@ -682,35 +855,36 @@ impl LateralScan {
             };
             let h_next = h_of(next);
             if h_next > threshold {
-                // root between prev and next
+                // root between prev and next: Newton on the interpolant with its exact slope,
+                // from the secant, kept inside the bracket (bisection where a step leaves it)
                 let (mut a, mut b) = (self.pts[prev].s, self.pts[next].s);
-                let (mut fa, mut fb) = (h_of(prev) - threshold, h_next - threshold);
-                let mut side = 0i8;
+                let (mut fa, fb) = (h_of(prev) - threshold, h_next - threshold);
+                let mut m = if fb != fa {
+                    (a * fb - b * fa) / (fb - fa)
+                } else {
+                    0.5 * (a + b)
+                };
                 for _ in 0..40 {
-                    let m = if fb != fa {
-                        (a * fb - b * fa) / (fb - fa)
-                    } else {
-                        0.5 * (a + b)
-                    };
-                    let fm = self.h_at(m) - threshold;
-                    if fm.abs() < 1e-13 || (b - a).abs() < 1e-12 * self.ds {
+                    let (h, dh) = self.h_slope_at(m);
+                    let fm = h - threshold;
+                    if fm.abs() < 1e-13 {
                         return Edge { s: m, open: false };
                     }
                     if (fm < 0.0) == (fa < 0.0) {
                         a = m;
                         fa = fm;
-                        if side == -1 {
-                            fb *= 0.5;
-                        }
-                        side = -1;
                     } else {
                         b = m;
-                        fb = fm;
-                        if side == 1 {
-                            fa *= 0.5;
-                        }
-                        side = 1;
                     }
+                    if (b - a).abs() < 1e-12 * self.ds {
+                        return Edge { s: m, open: false };
+                    }
+                    let next = m - fm / dh;
+                    m = if next.is_finite() && next > a.min(b) && next < a.max(b) {
+                        next
+                    } else {
+                        0.5 * (a + b)
+                    };
                 }
                 return Edge {
                     s: 0.5 * (a + b),

@@ -131,7 +131,7 @@ pub fn fill_patch(
     scan.note_run_open(open);
     let scan = &*scan;
     let width = s_hi - s_lo;
-    let a0 = scan.at(0.0).a_curv;
+    let a0 = scan.a_curv_at(0.0);
     if !(width > 0.0 && a0 > 0.0) {
         return KpPatch::default();
     }
@@ -174,7 +174,7 @@ pub fn fill_patch(
     }
     let p0 = PI * e_star * delta / integral;
     grid.scale_pressure(p0);
-    let y_wheel = [scan.at(s_lo).y_wheel, scan.at(s_hi).y_wheel];
+    let y_wheel = [scan.y_wheel_at(s_lo), scan.y_wheel_at(s_hi)];
     KpPatch {
         n: p0 * force_unit,
         approach: delta,

@@ -90,11 +90,11 @@ pub fn equivalent_curvatures(scan: &mut LateralScan, delta: f64) -> (f64, f64) {
     let thr = EPS_PRELIM * delta;
     let (lo, hi, _) = run_edges(scan, thr);
     let w = 0.5 * (hi - lo);
-    let a = scan.at(0.5 * (lo + hi)).a_curv;
+    let a = scan.a_curv_at(0.5 * (lo + hi));
     let b = if w > 0.0 {
         thr / (w * w)
     } else {
-        scan.at(0.0).a_curv
+        scan.a_curv_at(0.0)
     };
     (a, b)
 }

@@ -123,10 +123,10 @@ pub fn set_curved_from_scan(
     speed: f64,
 ) {
     for j in 0..grid.n_strips() {
-        let q = scan.at(grid.strip(j).y);
+        let (dz, h) = scan.dz_h_at(grid.strip(j).y);
         let dz = match surface {
-            Surface::Mean => q.dz,
-            Surface::Wheel => q.dz + 0.5 * q.h,
+            Surface::Mean => dz,
+            Surface::Wheel => dz + 0.5 * h,
         };
         grid.set_wx_extra(j, curved_extra(omega_lateral, dz, speed));
     }
