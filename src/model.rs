@@ -1101,8 +1101,17 @@ impl WheelsetModel {
             let i = side.index();
             let before: [Option<f64>; MAX_PATCHES] =
                 std::array::from_fn(|k| self.geo[i].candidates().get(k).map(|c| c.y_wheel));
-            self.asm
-                .wheel_geometry(side, pose, &inp.rails[i], &mut self.geo[i]);
+            if near {
+                self.asm
+                    .wheel_geometry_near(side, pose, &inp.rails[i], &mut self.geo[i]);
+            } else if self.est_load[i] > 0.0 {
+                // a load solve: its next pose may be near
+                self.asm
+                    .wheel_geometry_traced(side, pose, &inp.rails[i], &mut self.geo[i]);
+            } else {
+                self.asm
+                    .wheel_geometry(side, pose, &inp.rails[i], &mut self.geo[i]);
+            }
             // a candidate where it was: its scan (if started) is the last pose's
             let cands = self.geo[i].candidates();
             self.scan_near[i] = std::array::from_fn(|k| {

@@ -333,6 +333,7 @@ impl Assembly {
                 &RailDisplacement::default(),
                 h,
                 &mut g,
+                false,
             );
             let gmin = g.min_vertical_gap();
             match gmin {
@@ -357,7 +358,35 @@ impl Assembly {
         rail: &RailDisplacement,
         out: &mut WheelGeometry,
     ) {
-        search::evaluate(self, side, pose, rail, self.h0 + pose.z, out);
+        search::evaluate(self, side, pose, rail, self.h0 + pose.z, out, false);
+    }
+
+    /// [`Self::wheel_geometry`], keeping the contact search's samples for
+    /// [`Self::wheel_geometry_near`].
+    pub fn wheel_geometry_traced(
+        &self,
+        side: Side,
+        pose: &Pose,
+        rail: &RailDisplacement,
+        out: &mut WheelGeometry,
+    ) {
+        search::evaluate(self, side, pose, rail, self.h0 + pose.z, out, true);
+    }
+
+    /// [`Self::wheel_geometry`] for a pose that differs from the one of `out`'s last search only
+    /// in z and roll, by little (a load solve's next pose): the same geometry, bit for bit, from
+    /// the samples of the contact search whose order could have changed (see
+    /// `search::refine_near`), or the whole search where that is not assured.
+    pub fn wheel_geometry_near(
+        &self,
+        side: Side,
+        pose: &Pose,
+        rail: &RailDisplacement,
+        out: &mut WheelGeometry,
+    ) {
+        if !search::refine_near(self, side, pose, rail, self.h0 + pose.z, out) {
+            search::evaluate(self, side, pose, rail, self.h0 + pose.z, out, true);
+        }
     }
 
     /// Both wheels' geometry for a pose with rigid rails.

@@ -139,6 +139,24 @@ struct Placement {
     rail_s: f64,
 }
 
+/// One sample of the contact search (see [`refine_near`]).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+struct SampleGap {
+    /// The sampled gap (mm; +∞ outside the rail).
+    g: f64,
+    /// 1 + |z_rail'| at the sample's rail point: a motion of the wheel point by D changes g by at
+    /// most about f·D.
+    f: f64,
+}
+
+/// Where a geometry was searched: the pose, rail displacement and axle height.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct SearchKey {
+    pose: Pose,
+    rail: RailDisplacement,
+    h: f64,
+}
+
 /// The contact geometry of one wheel: its contact points, ordered from the field side (largest
 /// wheel y_p first). Reused between calls without allocation.
 #[derive(Debug, Clone, Default)]
@@ -147,6 +165,14 @@ pub struct WheelGeometry {
     n: usize,
     patches: [PatchGeometry; MAX_PATCHES],
     place: Placement,
+    /// The search's samples (over `window` of the side's samples) and where it was made, for
+    /// [`refine_near`]; `tight` its scratch flags.
+    trace: Vec<SampleGap>,
+    window: (usize, usize),
+    /// A bound of the wheel's motion (mm) since the last full search.
+    moved: f64,
+    key: Option<SearchKey>,
+    tight: Vec<bool>,
     /// The sampled gap had its smallest value at an end of the overlapping profile range (the wheel
     /// is beyond its rail or the rail beyond its wheel): contact there is not resolved.
     pub at_profile_end: bool,
@@ -408,6 +434,42 @@ fn gap_value(
     zrf - rail.z(yrf)
 }
 
+/// [`gap_value`] (the same value bit for bit) with what [`refine_near`] needs to bound its change.
+#[inline]
+fn gap_sample(
+    pl: &Placement,
+    wheel: &Profile,
+    rail: &Profile,
+    rail_range: (f64, f64),
+    u: f64,
+) -> SampleGap {
+    let e = wheel.eval(u);
+    let radius = pl.r0 + e.z;
+    let r = &pl.r;
+    let arg = (r[0][1] * e.dz / pl.rho).clamp(-1.0, 1.0);
+    let ca = (1.0 - arg * arg).sqrt();
+    let st = arg * pl.cos_beta - ca * pl.sin_beta;
+    let ct = ca * pl.cos_beta + arg * pl.sin_beta;
+    let pw = [radius * st, pl.lat + u, -radius * ct];
+    let py = pl.c[1] + r[1][0] * pw[0] + r[1][1] * pw[1] + r[1][2] * pw[2];
+    let pz = pl.c[2] + r[2][0] * pw[0] + r[2][1] * pw[1] + r[2][2] * pw[2];
+    let dy = py - pl.rail_o[0];
+    let dz = pz - pl.rail_o[1];
+    let yrf = pl.rail_c * dy + pl.rail_s * dz;
+    if yrf < rail_range.0 || yrf > rail_range.1 {
+        return SampleGap {
+            g: f64::INFINITY,
+            f: 1.0,
+        };
+    }
+    let zrf = -pl.rail_s * dy + pl.rail_c * dz;
+    let er = rail.eval(yrf);
+    SampleGap {
+        g: zrf - er.z,
+        f: 1.0 + er.dz.abs(),
+    }
+}
+
 /// Gap along the rail's z axis at wheel coordinate u, and its derivative; +∞ outside the rail.
 #[inline]
 fn gap(
@@ -431,15 +493,15 @@ fn gap(
     (zrf - e.z, dzrf - e.dz * dyrf, yrf, lp)
 }
 
-/// Evaluate one wheel's contact geometry with the axle centre at height `h` (side frame).
-pub(super) fn evaluate(
+/// The placement of one wheel and its rail with the axle centre at height `h` (side frame), and
+/// the window of the side's search samples over the rail.
+fn placement(
     asm: &Assembly,
     side: Side,
     pose: &Pose,
     rail_d: &RailDisplacement,
     h: f64,
-    out: &mut WheelGeometry,
-) {
+) -> (Placement, (usize, usize)) {
     let s = side.sign();
     let setup = asm.side(side);
     let (wheel, rail) = (&*setup.wheel, &*setup.rail);
@@ -480,23 +542,175 @@ pub(super) fn evaluate(
     let base = pl.c[1] + pl.lat;
     w0 = w0.max(ya.min(yb) - base - margin);
     w1 = w1.min(ya.max(yb) - base + margin);
+    if w1 <= w0 {
+        return (pl, (0, 0));
+    }
+    let samples = &setup.samples;
+    let i0 = samples.partition_point(|&u| u < w0).saturating_sub(1);
+    let i1 = (samples.partition_point(|&u| u <= w1) + 1).min(samples.len());
+    (pl, (i0, i1))
+}
+
+/// Evaluate one wheel's contact geometry with the axle centre at height `h` (side frame); with
+/// `traced`, keep the samples for [`refine_near`].
+pub(super) fn evaluate(
+    asm: &Assembly,
+    side: Side,
+    pose: &Pose,
+    rail_d: &RailDisplacement,
+    h: f64,
+    out: &mut WheelGeometry,
+    traced: bool,
+) {
+    let setup = asm.side(side);
+    let (wheel, rail) = (&*setup.wheel, &*setup.rail);
+    let (pl, (i0, i1)) = placement(asm, side, pose, rail_d, h);
+    let rr = rail.y_range();
     out.side = Some(side);
     out.place = pl;
     out.n = 0;
     out.at_profile_end = false;
-    if w1 <= w0 {
+    out.window = (i0, i1);
+    out.moved = 0.0;
+    if !traced {
+        out.key = None;
+        let gs = setup.samples[i0..i1]
+            .iter()
+            .map(|&u| gap_value(&pl, wheel, rail, rr, u));
+        find_minima(asm, side, &pl, (i0, i1), gs, out);
+        return;
+    }
+    out.key = Some(SearchKey {
+        pose: *pose,
+        rail: *rail_d,
+        h,
+    });
+    let mut trace = std::mem::take(&mut out.trace);
+    trace.clear();
+    // room for every sample at once: a later window never reallocates
+    trace.reserve(setup.samples.len());
+    trace.extend(
+        setup.samples[i0..i1]
+            .iter()
+            .map(|&u| gap_sample(&pl, wheel, rail, rr, u)),
+    );
+    find_minima(asm, side, &pl, (i0, i1), trace.iter().map(|t| t.g), out);
+    out.trace = trace;
+}
+
+/// Largest displacement (mm) of the wheel since its last full search for which [`refine_near`]
+/// bounds the change of the sampled gaps.
+const NEAR_MOTION_MM: f64 = 1e-3;
+/// A bound (mm) of the distance of any wheel point of the search window from the wheelset centre:
+/// a roll dφ moves it by at most this × |dφ|.
+const NEAR_REACH_MM: f64 = 1500.0;
+
+/// [`evaluate`] for a pose barely moved from the one of `out`'s last search (z and roll only, by
+/// less than [`NEAR_MOTION_MM`] at the wheel since the last full search): the same sampled
+/// pattern and the same refinements, so the same geometry bit for bit, with only the samples
+/// recomputed whose comparisons with a neighbour could have changed — a motion D of the wheel
+/// changes a sampled gap by at most ≈ (1 + |z_rail'|) D, so a pair of samples further apart than
+/// their two bounds keeps its order (and a sample further than D from a rail end its finiteness);
+/// the others keep their last values. Returns false (nothing changed) where the last search was
+/// not of this side, rail, lateral position and yaw, moved too far, or used another window: the
+/// caller then runs [`evaluate`].
+pub(super) fn refine_near(
+    asm: &Assembly,
+    side: Side,
+    pose: &Pose,
+    rail_d: &RailDisplacement,
+    h: f64,
+    out: &mut WheelGeometry,
+) -> bool {
+    let Some(key) = out.key else {
+        return false;
+    };
+    if out.side != Some(side)
+        || key.rail != *rail_d
+        || key.pose.y != pose.y
+        || key.pose.yaw != pose.yaw
+    {
+        return false;
+    }
+    let d = (h - key.h).abs() + NEAR_REACH_MM * (pose.roll - key.pose.roll).abs();
+    let (pl, window) = placement(asm, side, pose, rail_d, h);
+    let n = window.1 - window.0;
+    let moved = out.moved + d;
+    if !(moved <= NEAR_MOTION_MM && window == out.window && out.trace.len() == n && n >= 2) {
+        return false;
+    }
+    let setup = asm.side(side);
+    let (wheel, rail) = (&*setup.wheel, &*setup.rail);
+    let rr = rail.y_range();
+    let mut trace = std::mem::take(&mut out.trace);
+    let mut tight = std::mem::take(&mut out.tight);
+    tight.clear();
+    tight.reserve(setup.samples.len());
+    tight.resize(n, false);
+    // (a sample's value is at most `moved` old: computed since the last full search or kept)
+    let bound = |t: &SampleGap| 1.05 * t.f * moved + 1e-6;
+    for j in 0..n - 1 {
+        let (a, b) = (&trace[j], &trace[j + 1]);
+        let close = if a.g.is_finite() && b.g.is_finite() {
+            (a.g - b.g).abs() <= bound(a) + bound(b)
+        } else {
+            // where the profiles' overlap ends: a motion D moves that end by about D
+            a.g.is_finite() != b.g.is_finite()
+        };
+        if close {
+            tight[j] = true;
+            tight[j + 1] = true;
+        }
+    }
+    // the last two: the test of a minimum at the end compares them with the refined points; the
+    // first two: a rail end the motion crosses there has no neighbour in the window
+    tight[n - 1] = true;
+    tight[n - 2] = true;
+    tight[0] = true;
+    tight[1] = true;
+    for (j, t) in trace.iter_mut().enumerate() {
+        if tight[j] {
+            *t = gap_sample(&pl, wheel, rail, rr, setup.samples[window.0 + j]);
+        }
+    }
+    out.place = pl;
+    out.n = 0;
+    out.at_profile_end = false;
+    out.moved = moved;
+    out.key = Some(SearchKey {
+        pose: *pose,
+        rail: *rail_d,
+        h,
+    });
+    find_minima(asm, side, &pl, window, trace.iter().map(|t| t.g), out);
+    out.trace = trace;
+    out.tight = tight;
+    true
+}
+
+/// The search's second half: each sampled minimum of the gaps `gs` at the side's samples
+/// `window` refined into `out`, the profile-end test, the order.
+fn find_minima(
+    asm: &Assembly,
+    side: Side,
+    pl: &Placement,
+    (i0, i1): (usize, usize),
+    gs: impl Iterator<Item = f64>,
+    out: &mut WheelGeometry,
+) {
+    let setup = asm.side(side);
+    let (wheel, rail) = (&*setup.wheel, &*setup.rail);
+    let rr = rail.y_range();
+    let samples = &setup.samples;
+    if i1 <= i0 {
         return;
     }
     // Sample g(u) keeping a three-point window; refine each local minimum.
-    let samples = &setup.samples;
-    let i0 = samples.partition_point(|&u| u < w0).saturating_sub(1);
-    let i1 = (samples.partition_point(|&u| u <= w1) + 1).min(samples.len());
-    let g_at = |u: f64| gap_value(&pl, wheel, rail, rr, u);
+    let g_at = |u: f64| gap_value(pl, wheel, rail, rr, u);
     let mut prev: [(f64, f64); 2] = [(f64::NAN, f64::INFINITY); 2]; // (u, g) at i-2, i-1
     let mut best = f64::INFINITY;
     let mut best_at_end = false;
-    for (idx, &u) in samples[i0..i1].iter().enumerate() {
-        let g = g_at(u);
+    for (idx, (&u, g)) in samples[i0..i1].iter().zip(gs).enumerate() {
         if idx >= 2 {
             let (u2, g2) = prev[0];
             let (u1, g1) = prev[1];
@@ -514,7 +728,7 @@ pub(super) fn evaluate(
                     finite_end(&g_at, u, u1)
                 };
                 match refine(
-                    &pl,
+                    pl,
                     wheel,
                     rail,
                     rr,
