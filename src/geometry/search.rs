@@ -105,6 +105,11 @@ pub struct StripGap {
     pub angle: f64,
 }
 
+/// The strip solve's Newton steps stop after a step shorter than this (mm): they converge
+/// quadratically, so the point is then within ≈ (f''/2f') 1e-8 mm of its root (about 1e-9 mm with
+/// the profiles' curvatures), where one more step only confirmed it.
+const STRIP_STEP_MM: f64 = 1e-4;
+
 /// Warm start of the strip solve (the wheel and rail profile coordinates of the last strip).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct StripWarm {
@@ -313,7 +318,8 @@ impl WheelGeometry {
             }
             let step = f / df;
             *yr = (*yr - step).clamp(rr0 - 1.0, rr1 + 1.0);
-            if step.abs() < 1e-10 {
+            // converged: Newton's error after a step σ is ≈ (f''/2f') σ² (about 1e-9 mm)
+            if step.abs() < STRIP_STEP_MM {
                 break;
             }
         }
@@ -340,7 +346,7 @@ impl WheelGeometry {
             let step = f / df;
             *u = (*u - step).clamp(wr0, wr1);
             lp = locus(pl, wheel, *u);
-            if step.abs() < 1e-10 {
+            if step.abs() < STRIP_STEP_MM {
                 break;
             }
         }
