@@ -636,8 +636,10 @@ impl LateralScan {
     #[inline]
     fn weights(&self, s: f64) -> ([f64; 4], [usize; 4]) {
         let u = s / self.ds + SCAN_SIDE as f64;
-        let u = u.clamp(self.lo as f64, self.hi as f64);
-        let mut i = u as usize; // u ≥ 0
+        let u = u.max(self.lo as f64).min(self.hi as f64);
+        // u ≥ 0 and below the buffer's length: a signed conversion truncates the same way, in
+        // fewer instructions (NaN gives 0)
+        let mut i = u as i32 as usize;
         if i >= self.hi {
             i = self.hi - 1;
         }
@@ -666,8 +668,8 @@ impl LateralScan {
     #[inline]
     fn weights_slope(&self, s: f64) -> ([f64; 4], [f64; 4], [usize; 4]) {
         let u0 = s / self.ds + SCAN_SIDE as f64;
-        let u = u0.clamp(self.lo as f64, self.hi as f64);
-        let mut i = u as usize;
+        let u = u0.max(self.lo as f64).min(self.hi as f64);
+        let mut i = u as i32 as usize;
         if i >= self.hi {
             i = self.hi - 1;
         }

@@ -408,9 +408,10 @@ impl Profile {
     pub fn eval(&self, y: f64) -> ProfilePoint {
         let n = self.tc.len();
         let u = (y - self.y0) * self.inv_h;
-        // `as usize` truncates toward zero and saturates (NaN → 0): floor for u ≥ 0 without a
-        // libm call (x86-64's baseline has no rounding instruction)
-        let i = (u.max(0.0) as usize).min(n - 1);
+        // `as` truncates toward zero and saturates (NaN → 0): floor for u ≥ 0 without a libm call
+        // (x86-64's baseline has no rounding instruction); through i32, whose conversion is one
+        // instruction and a saturation check (a table has far fewer than 2³¹ intervals)
+        let i = (u.max(0.0) as i32 as usize).min(n - 1);
         let t = u - i as f64;
         let [c0, c1, c2, c3, e0, e1] = self.tc[i];
         let z = ((c3 * t + c2) * t + c1) * t + c0;
@@ -440,7 +441,7 @@ impl Profile {
     pub fn s_at(&self, y: f64) -> f64 {
         let n = self.ts.len();
         let u = ((y - self.y0) * self.inv_h).clamp(0.0, (n - 1) as f64);
-        let i = (u as usize).min(n - 2);
+        let i = (u as i32 as usize).min(n - 2);
         let t = u - i as f64;
         self.ts[i] + (self.ts[i + 1] - self.ts[i]) * t
     }
