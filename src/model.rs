@@ -977,6 +977,7 @@ impl WheelsetModel {
                 let (mut s_lo, mut s_hi) = (f64::INFINITY, f64::NEG_INFINITY);
                 let pts = &mut self.trace_pts;
                 pts.clear();
+                let mut last_edge: Option<(f64, f64)> = None;
                 for (st, &d) in grid.strips()[..ns].iter().zip(strips.iter()) {
                     if st.n == 0 {
                         continue;
@@ -984,8 +985,14 @@ impl WheelsetModel {
                     let (sw, w) = if hertz || !scan.is_valid() {
                         (s_c + st.y, st.dy)
                     } else {
-                        let a = grid_ref.s_at(scan.y_wheel_at(st.y - 0.5 * st.dy));
-                        let b = grid_ref.s_at(scan.y_wheel_at(st.y + 0.5 * st.dy));
+                        // a strip's lower edge is usually its neighbour's upper one
+                        let (lo, hi) = (st.y - 0.5 * st.dy, st.y + 0.5 * st.dy);
+                        let a = match last_edge {
+                            Some((y, s)) if y.to_bits() == lo.to_bits() => s,
+                            _ => grid_ref.s_at(scan.y_wheel_at(lo)),
+                        };
+                        let b = grid_ref.s_at(scan.y_wheel_at(hi));
+                        last_edge = Some((hi, b));
                         (0.5 * (a + b), (b - a).abs())
                     };
                     s_lo = s_lo.min(sw - 0.5 * w);

@@ -170,14 +170,18 @@ pub struct WheelGeometry {
     n: usize,
     patches: [PatchGeometry; MAX_PATCHES],
     place: Placement,
-    /// The search's samples (over `window` of the side's samples) and where it was made, for
-    /// [`refine_near`]; `tight` its scratch flags.
+    /// The last full search's samples (over `window` of the side's samples) and where the
+    /// geometry was made, for [`refine_near`]: the sampled minima (indices into `window`), the
+    /// pairs of neighbours (j, j + 1) whose order a motion below [`NEAR_MOTION_MM`] could change,
+    /// with the motion it takes, and a bound of the wheel's motion since that search; `now` is
+    /// scratch (the samples recomputed by a near search).
     trace: Vec<SampleGap>,
     window: (usize, usize),
-    /// A bound of the wheel's motion (mm) since the last full search.
+    minima: Vec<usize>,
+    fragile: Vec<(usize, f64)>,
     moved: f64,
     key: Option<SearchKey>,
-    tight: Vec<bool>,
+    now: Vec<f64>,
     /// The sampled gap had its smallest value at an end of the overlapping profile range (the wheel
     /// is beyond its rail or the rail beyond its wheel): contact there is not resolved.
     pub at_profile_end: bool,
@@ -591,16 +595,72 @@ pub(super) fn evaluate(
         rail: *rail_d,
         h,
     });
-    let mut trace = std::mem::take(&mut out.trace);
-    trace.clear();
-    // room for every sample at once: a later window never reallocates
-    trace.reserve(setup.samples.len());
-    trace.extend(
-        setup.samples[i0..i1]
-            .iter()
-            .map(|&u| gap_sample(&pl, wheel, rail, rr, u)),
+    // one pass: the samples, their minima (refined after, in order: the same calls as the
+    // streaming search's) and the pairs a small motion can reorder (what a near search needs)
+    let (mut trace, mut minima, mut fragile) = (
+        std::mem::take(&mut out.trace),
+        std::mem::take(&mut out.minima),
+        std::mem::take(&mut out.fragile),
     );
-    find_minima(asm, side, &pl, (i0, i1), trace.iter().map(|t| t.g), out);
+    trace.clear();
+    minima.clear();
+    fragile.clear();
+    // room for every sample at once: a later window never reallocates
+    let cap = setup.samples.len();
+    trace.reserve(cap);
+    minima.reserve(cap);
+    fragile.reserve(cap);
+    let samples = &setup.samples[i0..i1];
+    for (j, &u) in samples.iter().enumerate() {
+        let b = gap_sample(&pl, wheel, rail, rr, u);
+        if j >= 1 {
+            let a = trace[j - 1];
+            // |Δ(g_a − g_b)| ≤ 1.05 (f_a + f_b) D + 2e-6 for a motion D; where the profiles'
+            // overlap ends (one of them infinite) any motion may move it across a sample
+            let (gap, speed) = ((a.g - b.g).abs() - 2e-6, 1.05 * (a.f + b.f));
+            if gap <= speed * NEAR_MOTION_MM {
+                fragile.push((j - 1, gap.max(0.0) / speed));
+            } else if a.g.is_finite() != b.g.is_finite() {
+                fragile.push((j - 1, 0.0));
+            }
+            if j >= 2 {
+                let (g2, g1) = (trace[j - 2].g, a.g);
+                if g1.is_finite() && g1 <= g2 && g1 < b.g {
+                    minima.push(j - 1);
+                }
+            }
+        }
+        trace.push(b);
+    }
+    let g_at = |u: f64| gap_value(&pl, wheel, rail, rr, u);
+    let (mut best, mut best_at_end) = (f64::INFINITY, false);
+    for &m in &minima {
+        refine_minimum(
+            &pl,
+            wheel,
+            rail,
+            rr,
+            &g_at,
+            [
+                (samples[m - 1], trace[m - 1].g),
+                (samples[m], trace[m].g),
+                (samples[m + 1], trace[m + 1].g),
+            ],
+            out,
+            (&mut best, &mut best_at_end),
+        );
+    }
+    let n = trace.len();
+    let g_of = |j: Option<usize>| j.map_or(f64::INFINITY, |j| trace[j].g);
+    finish_minima(
+        g_of(n.checked_sub(1)),
+        g_of(n.checked_sub(2)),
+        best,
+        best_at_end,
+        out,
+    );
+    out.minima = minima;
+    out.fragile = fragile;
     out.trace = trace;
 }
 
@@ -645,40 +705,57 @@ pub(super) fn refine_near(
     if !(moved <= NEAR_MOTION_MM && window == out.window && out.trace.len() == n && n >= 2) {
         return false;
     }
+    if n < 4 || out.fragile.len() > NEAR_FRAGILE {
+        return false;
+    }
     let setup = asm.side(side);
     let (wheel, rail) = (&*setup.wheel, &*setup.rail);
     let rr = rail.y_range();
-    let mut trace = std::mem::take(&mut out.trace);
-    let mut tight = std::mem::take(&mut out.tight);
-    tight.clear();
-    tight.reserve(setup.samples.len());
-    tight.resize(n, false);
-    // (a sample's value is at most `moved` old: computed since the last full search or kept)
-    let bound = |t: &SampleGap| 1.05 * t.f * moved + 1e-6;
-    for j in 0..n - 1 {
-        let (a, b) = (&trace[j], &trace[j + 1]);
-        let close = if a.g.is_finite() && b.g.is_finite() {
-            (a.g - b.g).abs() <= bound(a) + bound(b)
-        } else {
-            // where the profiles' overlap ends: a motion D moves that end by about D
-            a.g.is_finite() != b.g.is_finite()
-        };
-        if close {
-            tight[j] = true;
-            tight[j + 1] = true;
+    let samples = &setup.samples[window.0..window.1];
+    // the samples whose order with a neighbour the motion may have changed, recomputed; the
+    // window's two first (a rail end the motion crosses there has no neighbour in it) and two
+    // last (the test of a minimum at the end compares them with the refined points)
+    let mut now = std::mem::take(&mut out.now);
+    now.clear();
+    now.reserve(setup.samples.len());
+    now.resize(n, f64::NAN);
+    let at = |j: usize, now: &mut Vec<f64>| {
+        if now[j].is_nan() {
+            now[j] = gap_sample(&pl, wheel, rail, rr, samples[j]).g;
+        }
+    };
+    for j in [0, 1, n - 2, n - 1] {
+        at(j, &mut now);
+    }
+    // the minima to test: the last search's and those the recomputed samples may make
+    let mut test = [0usize; NEAR_FRAGILE * 4 + 2 * MAX_PATCHES + 8];
+    let mut n_test = 0;
+    for &(j, motion) in &out.fragile {
+        if motion <= moved {
+            at(j, &mut now);
+            at(j + 1, &mut now);
+            for m in j.saturating_sub(1)..=(j + 2) {
+                test[n_test] = m;
+                n_test += 1;
+            }
         }
     }
-    // the last two: the test of a minimum at the end compares them with the refined points; the
-    // first two: a rail end the motion crosses there has no neighbour in the window
-    tight[n - 1] = true;
-    tight[n - 2] = true;
-    tight[0] = true;
-    tight[1] = true;
-    for (j, t) in trace.iter_mut().enumerate() {
-        if tight[j] {
-            *t = gap_sample(&pl, wheel, rail, rr, setup.samples[window.0 + j]);
-        }
+    for m in [1, 2, n - 3, n - 2] {
+        test[n_test] = m;
+        n_test += 1;
     }
+    if out.minima.len() + n_test > test.len() {
+        out.now = now;
+        return false;
+    }
+    for &m in &out.minima {
+        test[n_test] = m;
+        n_test += 1;
+    }
+    let test = &mut test[..n_test];
+    test.sort_unstable();
+    let trace = std::mem::take(&mut out.trace);
+    let g = |j: usize| if now[j].is_nan() { trace[j].g } else { now[j] };
     out.place = pl;
     out.n = 0;
     out.at_profile_end = false;
@@ -688,10 +765,104 @@ pub(super) fn refine_near(
         rail: *rail_d,
         h,
     });
-    find_minima(asm, side, &pl, window, trace.iter().map(|t| t.g), out);
+    let g_at = |u: f64| gap_value(&pl, wheel, rail, rr, u);
+    let (mut best, mut best_at_end) = (f64::INFINITY, false);
+    let mut last = usize::MAX;
+    for &m in test.iter() {
+        if m == last || m == 0 || m + 1 >= n {
+            continue;
+        }
+        last = m;
+        let (g2, g1, g0) = (g(m - 1), g(m), g(m + 1));
+        if g1.is_finite() && g1 <= g2 && g1 < g0 {
+            refine_minimum(
+                &pl,
+                wheel,
+                rail,
+                rr,
+                &g_at,
+                [(samples[m - 1], g2), (samples[m], g1), (samples[m + 1], g0)],
+                out,
+                (&mut best, &mut best_at_end),
+            );
+        }
+    }
+    finish_minima(g(n - 1), g(n - 2), best, best_at_end, out);
     out.trace = trace;
-    out.tight = tight;
+    out.now = now;
     true
+}
+
+/// Most pairs of samples a near search re-examines ([`refine_near`]).
+const NEAR_FRAGILE: usize = 16;
+
+/// Refines the sampled minimum at the middle of `three` ((u, g) of three neighbouring samples,
+/// the middle one the smallest) into `out`, keeping the smallest vertical gap in `best` and
+/// whether it lies at a profile end.
+#[allow(clippy::too_many_arguments)]
+fn refine_minimum(
+    pl: &Placement,
+    wheel: &Profile,
+    rail: &Profile,
+    rr: (f64, f64),
+    g_at: &impl Fn(f64) -> f64,
+    [(u2, g2), (u1, _), (u, g)]: [(f64, f64); 3],
+    out: &mut WheelGeometry,
+    (best, best_at_end): (&mut f64, &mut bool),
+) {
+    // bracket [lo, hi] around the sampled minimum; an infinite neighbour is replaced by the point
+    // where the overlap of the profiles ends
+    let lo = if g2.is_finite() {
+        u2
+    } else {
+        finite_end(g_at, u2, u1)
+    };
+    let hi = if g.is_finite() {
+        u
+    } else {
+        finite_end(g_at, u, u1)
+    };
+    match refine(
+        pl,
+        wheel,
+        rail,
+        rr,
+        (lo, !g2.is_finite()),
+        (hi, !g.is_finite()),
+        out,
+    ) {
+        Refined::Interior(gv) => *best = best.min(gv),
+        Refined::AtEnd(gv) => {
+            if gv < *best {
+                *best = gv;
+                *best_at_end = true;
+            }
+        }
+        Refined::Full => {}
+    }
+}
+
+/// The search's end: a minimum at the last sample (`g_last`, after `g_before`: the gap falls to
+/// the end of the wheel's range) below the refined points is a contact at the profile's end;
+/// the points ordered field side first.
+fn finish_minima(
+    g_last: f64,
+    g_before: f64,
+    best: f64,
+    mut best_at_end: bool,
+    out: &mut WheelGeometry,
+) {
+    if g_last.is_finite() && g_last <= g_before && g_last < best {
+        best_at_end = true;
+    }
+    out.at_profile_end = best_at_end
+        && out
+            .candidates()
+            .iter()
+            .all(|c| c.gap_vertical > best + 1e-9);
+    // order field side first (largest wheel coordinate first)
+    let n = out.n;
+    out.patches[..n].sort_by(|a, b| b.y_wheel.total_cmp(&a.y_wheel));
 }
 
 /// The search's second half: each sampled minimum of the gaps `gs` at the side's samples
@@ -721,54 +892,21 @@ fn find_minima(
             let (u2, g2) = prev[0];
             let (u1, g1) = prev[1];
             if g1.is_finite() && g1 <= g2 && g1 < g {
-                // bracket [lo, hi] around the sampled minimum; an infinite neighbour is replaced by
-                // the point where the overlap of the profiles ends
-                let lo = if g2.is_finite() {
-                    u2
-                } else {
-                    finite_end(&g_at, u2, u1)
-                };
-                let hi = if g.is_finite() {
-                    u
-                } else {
-                    finite_end(&g_at, u, u1)
-                };
-                match refine(
+                refine_minimum(
                     pl,
                     wheel,
                     rail,
                     rr,
-                    (lo, !g2.is_finite()),
-                    (hi, !g.is_finite()),
+                    &g_at,
+                    [(u2, g2), (u1, g1), (u, g)],
                     out,
-                ) {
-                    Refined::Interior(gv) => best = best.min(gv),
-                    Refined::AtEnd(gv) => {
-                        if gv < best {
-                            best = gv;
-                            best_at_end = true;
-                        }
-                    }
-                    Refined::Full => {}
-                }
+                    (&mut best, &mut best_at_end),
+                );
             }
         }
         prev = [prev[1], (u, g)];
     }
-    // a minimum at the last sample (the gap falls to the end of the wheel's range)
-    let (u1, g1) = prev[1];
-    if g1.is_finite() && g1 <= prev[0].1 && g1 < best {
-        let _ = u1;
-        best_at_end = true;
-    }
-    out.at_profile_end = best_at_end
-        && out
-            .candidates()
-            .iter()
-            .all(|c| c.gap_vertical > best + 1e-9);
-    // order field side first (largest wheel coordinate first)
-    let n = out.n;
-    out.patches[..n].sort_by(|a, b| b.y_wheel.total_cmp(&a.y_wheel));
+    finish_minima(prev[1].1, prev[0].1, best, best_at_end, out);
 }
 
 /// The point between `outside` (g infinite) and `inside` (g finite) where g becomes finite

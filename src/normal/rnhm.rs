@@ -187,7 +187,13 @@ pub fn pressure_centre(grid: &PatchGrid, scan: &LateralScan) -> PatchCentre {
         if st.n == 0 {
             continue;
         }
-        let fj: f64 = grid.strip_pressure(j).iter().sum::<f64>() * st.element_area();
+        // the strip's force: its semi-ellipse integrated, (π/2) p_peak × length/2 × width (the
+        // element pressures are scaled to it), or their sum where the filler gave no peak
+        let fj: f64 = if st.p_peak > 0.0 {
+            0.25 * PI * st.p_peak * (st.x_lead - st.x_trail) * st.dy
+        } else {
+            grid.strip_pressure(j).iter().sum::<f64>() * st.element_area()
+        };
         let ang = scan.angle_at(st.y);
         f += fj;
         fs += fj * st.y;
