@@ -105,6 +105,11 @@ pub struct StripGap {
     pub angle: f64,
 }
 
+/// The strip solve's Newton steps stop after a step shorter than this (mm): they converge
+/// quadratically, so the point is then within ≈ (f''/2f') 1e-8 mm of its root (about 1e-9 mm with
+/// the profiles' curvatures), where one more step only confirmed it.
+const STRIP_STEP_MM: f64 = 1e-4;
+
 /// Warm start of the strip solve (the wheel and rail profile coordinates of the last strip).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct StripWarm {
@@ -139,6 +144,24 @@ struct Placement {
     rail_s: f64,
 }
 
+/// One sample of the contact search (see [`refine_near`]).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+struct SampleGap {
+    /// The sampled gap (mm; +∞ outside the rail).
+    g: f64,
+    /// 1 + |z_rail'| at the sample's rail point: a motion of the wheel point by D changes g by at
+    /// most about f·D.
+    f: f64,
+}
+
+/// Where a geometry was searched: the pose, rail displacement and axle height.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct SearchKey {
+    pose: Pose,
+    rail: RailDisplacement,
+    h: f64,
+}
+
 /// The contact geometry of one wheel: its contact points, ordered from the field side (largest
 /// wheel y_p first). Reused between calls without allocation.
 #[derive(Debug, Clone, Default)]
@@ -147,6 +170,18 @@ pub struct WheelGeometry {
     n: usize,
     patches: [PatchGeometry; MAX_PATCHES],
     place: Placement,
+    /// The last full search's samples (over `window` of the side's samples) and where the
+    /// geometry was made, for [`refine_near`]: the sampled minima (indices into `window`), the
+    /// pairs of neighbours (j, j + 1) whose order a motion below [`NEAR_MOTION_MM`] could change,
+    /// with the motion it takes, and a bound of the wheel's motion since that search; `now` is
+    /// scratch (the samples recomputed by a near search).
+    trace: Vec<SampleGap>,
+    window: (usize, usize),
+    minima: Vec<usize>,
+    fragile: Vec<(usize, f64)>,
+    moved: f64,
+    key: Option<SearchKey>,
+    now: Vec<f64>,
     /// The sampled gap had its smallest value at an end of the overlapping profile range (the wheel
     /// is beyond its rail or the rail beyond its wheel): contact there is not resolved.
     pub at_profile_end: bool,
@@ -287,7 +322,8 @@ impl WheelGeometry {
             }
             let step = f / df;
             *yr = (*yr - step).clamp(rr0 - 1.0, rr1 + 1.0);
-            if step.abs() < 1e-10 {
+            // converged: Newton's error after a step σ is ≈ (f''/2f') σ² (about 1e-9 mm)
+            if step.abs() < STRIP_STEP_MM {
                 break;
             }
         }
@@ -314,7 +350,7 @@ impl WheelGeometry {
             let step = f / df;
             *u = (*u - step).clamp(wr0, wr1);
             lp = locus(pl, wheel, *u);
-            if step.abs() < 1e-10 {
+            if step.abs() < STRIP_STEP_MM {
                 break;
             }
         }
@@ -408,6 +444,42 @@ fn gap_value(
     zrf - rail.z(yrf)
 }
 
+/// [`gap_value`] (the same value bit for bit) with what [`refine_near`] needs to bound its change.
+#[inline]
+fn gap_sample(
+    pl: &Placement,
+    wheel: &Profile,
+    rail: &Profile,
+    rail_range: (f64, f64),
+    u: f64,
+) -> SampleGap {
+    let e = wheel.eval(u);
+    let radius = pl.r0 + e.z;
+    let r = &pl.r;
+    let arg = (r[0][1] * e.dz / pl.rho).clamp(-1.0, 1.0);
+    let ca = (1.0 - arg * arg).sqrt();
+    let st = arg * pl.cos_beta - ca * pl.sin_beta;
+    let ct = ca * pl.cos_beta + arg * pl.sin_beta;
+    let pw = [radius * st, pl.lat + u, -radius * ct];
+    let py = pl.c[1] + r[1][0] * pw[0] + r[1][1] * pw[1] + r[1][2] * pw[2];
+    let pz = pl.c[2] + r[2][0] * pw[0] + r[2][1] * pw[1] + r[2][2] * pw[2];
+    let dy = py - pl.rail_o[0];
+    let dz = pz - pl.rail_o[1];
+    let yrf = pl.rail_c * dy + pl.rail_s * dz;
+    if yrf < rail_range.0 || yrf > rail_range.1 {
+        return SampleGap {
+            g: f64::INFINITY,
+            f: 1.0,
+        };
+    }
+    let zrf = -pl.rail_s * dy + pl.rail_c * dz;
+    let er = rail.eval(yrf);
+    SampleGap {
+        g: zrf - er.z,
+        f: 1.0 + er.dz.abs(),
+    }
+}
+
 /// Gap along the rail's z axis at wheel coordinate u, and its derivative; +∞ outside the rail.
 #[inline]
 fn gap(
@@ -431,15 +503,15 @@ fn gap(
     (zrf - e.z, dzrf - e.dz * dyrf, yrf, lp)
 }
 
-/// Evaluate one wheel's contact geometry with the axle centre at height `h` (side frame).
-pub(super) fn evaluate(
+/// The placement of one wheel and its rail with the axle centre at height `h` (side frame), and
+/// the window of the side's search samples over the rail.
+fn placement(
     asm: &Assembly,
     side: Side,
     pose: &Pose,
     rail_d: &RailDisplacement,
     h: f64,
-    out: &mut WheelGeometry,
-) {
+) -> (Placement, (usize, usize)) {
     let s = side.sign();
     let setup = asm.side(side);
     let (wheel, rail) = (&*setup.wheel, &*setup.rail);
@@ -480,65 +552,307 @@ pub(super) fn evaluate(
     let base = pl.c[1] + pl.lat;
     w0 = w0.max(ya.min(yb) - base - margin);
     w1 = w1.min(ya.max(yb) - base + margin);
+    if w1 <= w0 {
+        return (pl, (0, 0));
+    }
+    let samples = &setup.samples;
+    let i0 = samples.partition_point(|&u| u < w0).saturating_sub(1);
+    let i1 = (samples.partition_point(|&u| u <= w1) + 1).min(samples.len());
+    (pl, (i0, i1))
+}
+
+/// Evaluate one wheel's contact geometry with the axle centre at height `h` (side frame); with
+/// `traced`, keep the samples for [`refine_near`].
+pub(super) fn evaluate(
+    asm: &Assembly,
+    side: Side,
+    pose: &Pose,
+    rail_d: &RailDisplacement,
+    h: f64,
+    out: &mut WheelGeometry,
+    traced: bool,
+) {
+    let setup = asm.side(side);
+    let (wheel, rail) = (&*setup.wheel, &*setup.rail);
+    let (pl, (i0, i1)) = placement(asm, side, pose, rail_d, h);
+    let rr = rail.y_range();
     out.side = Some(side);
     out.place = pl;
     out.n = 0;
     out.at_profile_end = false;
-    if w1 <= w0 {
+    out.window = (i0, i1);
+    out.moved = 0.0;
+    if !traced {
+        out.key = None;
+        let gs = setup.samples[i0..i1]
+            .iter()
+            .map(|&u| gap_value(&pl, wheel, rail, rr, u));
+        find_minima(asm, side, &pl, (i0, i1), gs, out);
         return;
     }
-    // Sample g(u) keeping a three-point window; refine each local minimum.
-    let samples = &setup.samples;
-    let i0 = samples.partition_point(|&u| u < w0).saturating_sub(1);
-    let i1 = (samples.partition_point(|&u| u <= w1) + 1).min(samples.len());
-    let g_at = |u: f64| gap_value(&pl, wheel, rail, rr, u);
-    let mut prev: [(f64, f64); 2] = [(f64::NAN, f64::INFINITY); 2]; // (u, g) at i-2, i-1
-    let mut best = f64::INFINITY;
-    let mut best_at_end = false;
-    for (idx, &u) in samples[i0..i1].iter().enumerate() {
-        let g = g_at(u);
-        if idx >= 2 {
-            let (u2, g2) = prev[0];
-            let (u1, g1) = prev[1];
-            if g1.is_finite() && g1 <= g2 && g1 < g {
-                // bracket [lo, hi] around the sampled minimum; an infinite neighbour is replaced by
-                // the point where the overlap of the profiles ends
-                let lo = if g2.is_finite() {
-                    u2
-                } else {
-                    finite_end(&g_at, u2, u1)
-                };
-                let hi = if g.is_finite() {
-                    u
-                } else {
-                    finite_end(&g_at, u, u1)
-                };
-                match refine(
-                    &pl,
-                    wheel,
-                    rail,
-                    rr,
-                    (lo, !g2.is_finite()),
-                    (hi, !g.is_finite()),
-                    out,
-                ) {
-                    Refined::Interior(gv) => best = best.min(gv),
-                    Refined::AtEnd(gv) => {
-                        if gv < best {
-                            best = gv;
-                            best_at_end = true;
-                        }
-                    }
-                    Refined::Full => {}
+    out.key = Some(SearchKey {
+        pose: *pose,
+        rail: *rail_d,
+        h,
+    });
+    // one pass: the samples, their minima (refined after, in order: the same calls as the
+    // streaming search's) and the pairs a small motion can reorder (what a near search needs)
+    let (mut trace, mut minima, mut fragile) = (
+        std::mem::take(&mut out.trace),
+        std::mem::take(&mut out.minima),
+        std::mem::take(&mut out.fragile),
+    );
+    trace.clear();
+    minima.clear();
+    fragile.clear();
+    // room for every sample at once: a later window never reallocates
+    let cap = setup.samples.len();
+    trace.reserve(cap);
+    minima.reserve(cap);
+    fragile.reserve(cap);
+    let samples = &setup.samples[i0..i1];
+    for (j, &u) in samples.iter().enumerate() {
+        let b = gap_sample(&pl, wheel, rail, rr, u);
+        if j >= 1 {
+            let a = trace[j - 1];
+            // |Δ(g_a − g_b)| ≤ 1.05 (f_a + f_b) D + 2e-6 for a motion D; where the profiles'
+            // overlap ends (one of them infinite) any motion may move it across a sample
+            let (gap, speed) = ((a.g - b.g).abs() - 2e-6, 1.05 * (a.f + b.f));
+            if gap <= speed * NEAR_MOTION_MM {
+                fragile.push((j - 1, gap.max(0.0) / speed));
+            } else if a.g.is_finite() != b.g.is_finite() {
+                fragile.push((j - 1, 0.0));
+            }
+            if j >= 2 {
+                let (g2, g1) = (trace[j - 2].g, a.g);
+                if g1.is_finite() && g1 <= g2 && g1 < b.g {
+                    minima.push(j - 1);
                 }
             }
         }
-        prev = [prev[1], (u, g)];
+        trace.push(b);
     }
-    // a minimum at the last sample (the gap falls to the end of the wheel's range)
-    let (u1, g1) = prev[1];
-    if g1.is_finite() && g1 <= prev[0].1 && g1 < best {
-        let _ = u1;
+    let g_at = |u: f64| gap_value(&pl, wheel, rail, rr, u);
+    let (mut best, mut best_at_end) = (f64::INFINITY, false);
+    for &m in &minima {
+        refine_minimum(
+            &pl,
+            wheel,
+            rail,
+            rr,
+            &g_at,
+            [
+                (samples[m - 1], trace[m - 1].g),
+                (samples[m], trace[m].g),
+                (samples[m + 1], trace[m + 1].g),
+            ],
+            out,
+            (&mut best, &mut best_at_end),
+        );
+    }
+    let n = trace.len();
+    let g_of = |j: Option<usize>| j.map_or(f64::INFINITY, |j| trace[j].g);
+    finish_minima(
+        g_of(n.checked_sub(1)),
+        g_of(n.checked_sub(2)),
+        best,
+        best_at_end,
+        out,
+    );
+    out.minima = minima;
+    out.fragile = fragile;
+    out.trace = trace;
+}
+
+/// Largest displacement (mm) of the wheel since its last full search for which [`refine_near`]
+/// bounds the change of the sampled gaps.
+const NEAR_MOTION_MM: f64 = 1e-3;
+/// A bound (mm) of the distance of any wheel point of the search window from the wheelset centre:
+/// a roll dφ moves it by at most this × |dφ|.
+const NEAR_REACH_MM: f64 = 1500.0;
+
+/// [`evaluate`] for a pose barely moved from the one of `out`'s last search (z and roll only, by
+/// less than [`NEAR_MOTION_MM`] at the wheel since the last full search): the same sampled
+/// pattern and the same refinements, so the same geometry bit for bit, with only the samples
+/// recomputed whose comparisons with a neighbour could have changed — a motion D of the wheel
+/// changes a sampled gap by at most ≈ (1 + |z_rail'|) D, so a pair of samples further apart than
+/// their two bounds keeps its order (and a sample further than D from a rail end its finiteness);
+/// the others keep their last values. Returns false (nothing changed) where the last search was
+/// not of this side, rail, lateral position and yaw, moved too far, or used another window: the
+/// caller then runs [`evaluate`].
+pub(super) fn refine_near(
+    asm: &Assembly,
+    side: Side,
+    pose: &Pose,
+    rail_d: &RailDisplacement,
+    h: f64,
+    out: &mut WheelGeometry,
+) -> bool {
+    let Some(key) = out.key else {
+        return false;
+    };
+    if out.side != Some(side)
+        || key.rail != *rail_d
+        || key.pose.y != pose.y
+        || key.pose.yaw != pose.yaw
+    {
+        return false;
+    }
+    let d = (h - key.h).abs() + NEAR_REACH_MM * (pose.roll - key.pose.roll).abs();
+    let (pl, window) = placement(asm, side, pose, rail_d, h);
+    let n = window.1 - window.0;
+    let moved = out.moved + d;
+    if !(moved <= NEAR_MOTION_MM && window == out.window && out.trace.len() == n && n >= 2) {
+        return false;
+    }
+    if n < 4 || out.fragile.len() > NEAR_FRAGILE {
+        return false;
+    }
+    let setup = asm.side(side);
+    let (wheel, rail) = (&*setup.wheel, &*setup.rail);
+    let rr = rail.y_range();
+    let samples = &setup.samples[window.0..window.1];
+    // the samples whose order with a neighbour the motion may have changed, recomputed; the
+    // window's two first (a rail end the motion crosses there has no neighbour in it) and two
+    // last (the test of a minimum at the end compares them with the refined points)
+    let mut now = std::mem::take(&mut out.now);
+    now.clear();
+    now.reserve(setup.samples.len());
+    now.resize(n, f64::NAN);
+    let at = |j: usize, now: &mut Vec<f64>| {
+        if now[j].is_nan() {
+            now[j] = gap_sample(&pl, wheel, rail, rr, samples[j]).g;
+        }
+    };
+    for j in [0, 1, n - 2, n - 1] {
+        at(j, &mut now);
+    }
+    // the minima to test: the last search's and those the recomputed samples may make
+    let mut test = [0usize; NEAR_FRAGILE * 4 + 2 * MAX_PATCHES + 8];
+    let mut n_test = 0;
+    for &(j, motion) in &out.fragile {
+        if motion <= moved {
+            at(j, &mut now);
+            at(j + 1, &mut now);
+            for m in j.saturating_sub(1)..=(j + 2) {
+                test[n_test] = m;
+                n_test += 1;
+            }
+        }
+    }
+    for m in [1, 2, n - 3, n - 2] {
+        test[n_test] = m;
+        n_test += 1;
+    }
+    if out.minima.len() + n_test > test.len() {
+        out.now = now;
+        return false;
+    }
+    for &m in &out.minima {
+        test[n_test] = m;
+        n_test += 1;
+    }
+    let test = &mut test[..n_test];
+    test.sort_unstable();
+    let trace = std::mem::take(&mut out.trace);
+    let g = |j: usize| if now[j].is_nan() { trace[j].g } else { now[j] };
+    out.place = pl;
+    out.n = 0;
+    out.at_profile_end = false;
+    out.moved = moved;
+    out.key = Some(SearchKey {
+        pose: *pose,
+        rail: *rail_d,
+        h,
+    });
+    let g_at = |u: f64| gap_value(&pl, wheel, rail, rr, u);
+    let (mut best, mut best_at_end) = (f64::INFINITY, false);
+    let mut last = usize::MAX;
+    for &m in test.iter() {
+        if m == last || m == 0 || m + 1 >= n {
+            continue;
+        }
+        last = m;
+        let (g2, g1, g0) = (g(m - 1), g(m), g(m + 1));
+        if g1.is_finite() && g1 <= g2 && g1 < g0 {
+            refine_minimum(
+                &pl,
+                wheel,
+                rail,
+                rr,
+                &g_at,
+                [(samples[m - 1], g2), (samples[m], g1), (samples[m + 1], g0)],
+                out,
+                (&mut best, &mut best_at_end),
+            );
+        }
+    }
+    finish_minima(g(n - 1), g(n - 2), best, best_at_end, out);
+    out.trace = trace;
+    out.now = now;
+    true
+}
+
+/// Most pairs of samples a near search re-examines ([`refine_near`]).
+const NEAR_FRAGILE: usize = 16;
+
+/// Refines the sampled minimum at the middle of `three` ((u, g) of three neighbouring samples,
+/// the middle one the smallest) into `out`, keeping the smallest vertical gap in `best` and
+/// whether it lies at a profile end.
+#[allow(clippy::too_many_arguments)]
+fn refine_minimum(
+    pl: &Placement,
+    wheel: &Profile,
+    rail: &Profile,
+    rr: (f64, f64),
+    g_at: &impl Fn(f64) -> f64,
+    [(u2, g2), (u1, _), (u, g)]: [(f64, f64); 3],
+    out: &mut WheelGeometry,
+    (best, best_at_end): (&mut f64, &mut bool),
+) {
+    // bracket [lo, hi] around the sampled minimum; an infinite neighbour is replaced by the point
+    // where the overlap of the profiles ends
+    let lo = if g2.is_finite() {
+        u2
+    } else {
+        finite_end(g_at, u2, u1)
+    };
+    let hi = if g.is_finite() {
+        u
+    } else {
+        finite_end(g_at, u, u1)
+    };
+    match refine(
+        pl,
+        wheel,
+        rail,
+        rr,
+        (lo, !g2.is_finite()),
+        (hi, !g.is_finite()),
+        out,
+    ) {
+        Refined::Interior(gv) => *best = best.min(gv),
+        Refined::AtEnd(gv) => {
+            if gv < *best {
+                *best = gv;
+                *best_at_end = true;
+            }
+        }
+        Refined::Full => {}
+    }
+}
+
+/// The search's end: a minimum at the last sample (`g_last`, after `g_before`: the gap falls to
+/// the end of the wheel's range) below the refined points is a contact at the profile's end;
+/// the points ordered field side first.
+fn finish_minima(
+    g_last: f64,
+    g_before: f64,
+    best: f64,
+    mut best_at_end: bool,
+    out: &mut WheelGeometry,
+) {
+    if g_last.is_finite() && g_last <= g_before && g_last < best {
         best_at_end = true;
     }
     out.at_profile_end = best_at_end
@@ -549,6 +863,50 @@ pub(super) fn evaluate(
     // order field side first (largest wheel coordinate first)
     let n = out.n;
     out.patches[..n].sort_by(|a, b| b.y_wheel.total_cmp(&a.y_wheel));
+}
+
+/// The search's second half: each sampled minimum of the gaps `gs` at the side's samples
+/// `window` refined into `out`, the profile-end test, the order.
+fn find_minima(
+    asm: &Assembly,
+    side: Side,
+    pl: &Placement,
+    (i0, i1): (usize, usize),
+    gs: impl Iterator<Item = f64>,
+    out: &mut WheelGeometry,
+) {
+    let setup = asm.side(side);
+    let (wheel, rail) = (&*setup.wheel, &*setup.rail);
+    let rr = rail.y_range();
+    let samples = &setup.samples;
+    if i1 <= i0 {
+        return;
+    }
+    // Sample g(u) keeping a three-point window; refine each local minimum.
+    let g_at = |u: f64| gap_value(pl, wheel, rail, rr, u);
+    let mut prev: [(f64, f64); 2] = [(f64::NAN, f64::INFINITY); 2]; // (u, g) at i-2, i-1
+    let mut best = f64::INFINITY;
+    let mut best_at_end = false;
+    for (idx, (&u, g)) in samples[i0..i1].iter().zip(gs).enumerate() {
+        if idx >= 2 {
+            let (u2, g2) = prev[0];
+            let (u1, g1) = prev[1];
+            if g1.is_finite() && g1 <= g2 && g1 < g {
+                refine_minimum(
+                    pl,
+                    wheel,
+                    rail,
+                    rr,
+                    &g_at,
+                    [(u2, g2), (u1, g1), (u, g)],
+                    out,
+                    (&mut best, &mut best_at_end),
+                );
+            }
+        }
+        prev = [prev[1], (u, g)];
+    }
+    finish_minima(prev[1].1, prev[0].1, best, best_at_end, out);
 }
 
 /// The point between `outside` (g infinite) and `inside` (g finite) where g becomes finite

@@ -131,7 +131,7 @@ pub fn fill_patch(
     scan.note_run_open(open);
     let scan = &*scan;
     let width = s_hi - s_lo;
-    let a0 = scan.at(0.0).a_curv;
+    let a0 = scan.a_curv_at(0.0);
     if !(width > 0.0 && a0 > 0.0) {
         return KpPatch::default();
     }
@@ -174,7 +174,7 @@ pub fn fill_patch(
     }
     let p0 = PI * e_star * delta / integral;
     grid.scale_pressure(p0);
-    let y_wheel = [scan.at(s_lo).y_wheel, scan.at(s_hi).y_wheel];
+    let y_wheel = [scan.y_wheel_at(s_lo), scan.y_wheel_at(s_hi)];
     KpPatch {
         n: p0 * force_unit,
         approach: delta,
@@ -321,6 +321,10 @@ pub fn warm_root(
     } else {
         1.0
     };
+    debug_assert_eq!(
+        (x0 - f0 / (slope0 * gain)).to_bits(),
+        warm_step(v0, dv0, target, x0, gain).to_bits()
+    );
     // bracket ends: (x, φ) with φ < 0 (lo) and φ > 0 (hi)
     let first_contact = (x_lo < x0).then_some((x_lo, -t23));
     let (mut lo, mut hi) = if f0 < 0.0 {
@@ -375,6 +379,22 @@ pub fn warm_root(
         };
     }
     None
+}
+
+/// The first Newton step of [`warm_root`] from x0, where f = `v0` > 0 with the derivative
+/// estimate `dv0` (times `gain`), toward `target`: the same arithmetic, so the same value bit for
+/// bit (a caller that estimates the root from one evaluation and later completes it with
+/// [`warm_root`] evaluates there).
+pub fn warm_step(v0: f64, dv0: f64, target: f64, x0: f64, gain: f64) -> f64 {
+    let t23 = target.powf(2.0 / 3.0);
+    let f0 = v0.max(0.0).powf(2.0 / 3.0) - t23;
+    let slope0 = 2.0 / 3.0 * v0.powf(-1.0 / 3.0) * dv0;
+    let gain = if gain.is_finite() && gain > 0.0 {
+        gain
+    } else {
+        1.0
+    };
+    x0 - f0 / (slope0 * gain)
 }
 
 #[cfg(test)]
