@@ -20,10 +20,10 @@
 //! `load_rnhm_curved`). `both` prints the largest |difference| of each wheel's Fx, Fy, Fz (track frame, N) and of the
 //! miss of each wheel's vertical force against its load; `dump FILE` writes every step's forces.
 
+use fmi_host::bench_parameters;
 use std::io::Write;
-use wheel_rail_wear::fmi::config::{Evaluator, Guess, default_state};
-use wheel_rail_wear::fmi::host::bench_parameters;
-use wheel_rail_wear::fmi::si::{WrwResult, WrwState};
+use wheel_rail_wear::boundary::config::{Evaluator, Guess, default_state};
+use wheel_rail_wear::boundary::si::{WrwResult, WrwState};
 use wheel_rail_wear::model::STATUS_NOT_CONVERGED;
 
 fn state(scenario: &str, k: u64) -> WrwState {
