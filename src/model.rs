@@ -135,6 +135,56 @@ pub enum ContactModel {
     RNHM,
 }
 
+/// What a normal contact model does at each step of the pipeline: the one place that says it per
+/// model ([`ContactModel::normal_model`]). A new model is one more arm there; the struct literal
+/// makes it name every property.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) struct NormalModel {
+    /// The patches come from each contact point's lateral scan of the undeformed distance and
+    /// KP's virtual penetration (non-elliptic, on the patch grid), not from Hertz's ellipse at the
+    /// point: the load roots on N(d) by the scan, the pose Newton's arm correction, the
+    /// truncated-patch status, the strips' wheel points for wear and the curved rigid slip from
+    /// the scan follow from it.
+    pub lateral_scan: bool,
+    /// RNHM's geometry-dependent reduction factor ε and force factor
+    /// ([`rnhm::reduction_and_force_factor`]) instead of the fixed [`Settings::kp_epsilon`].
+    pub reduction_factor: bool,
+    /// The creep coefficients from RNHM's equivalent ellipse ([`rnhm::equivalent_ellipse`])
+    /// instead of KP's own ellipse.
+    pub equivalent_ellipse: bool,
+    /// The patch has its own frame: the force along the pressure-weighted normal at the pressure
+    /// centre, the lateral creepage and spin along that normal. Without it a flat gap's initial
+    /// contact point, jumping between two nearly equal minima, makes the lateral force jump
+    /// (docs/models.md).
+    pub patch_frame: bool,
+}
+
+impl ContactModel {
+    /// The normal model's properties under RNHM's switches `rnhm` (which only RNHM reads).
+    pub(crate) const fn normal_model(self, rnhm: &RnhmOptions) -> NormalModel {
+        match self {
+            ContactModel::Hertz => NormalModel {
+                lateral_scan: false,
+                reduction_factor: false,
+                equivalent_ellipse: false,
+                patch_frame: false,
+            },
+            ContactModel::KP => NormalModel {
+                lateral_scan: true,
+                reduction_factor: false,
+                equivalent_ellipse: false,
+                patch_frame: true,
+            },
+            ContactModel::RNHM => NormalModel {
+                lateral_scan: true,
+                reduction_factor: rnhm.hertz_reduction,
+                equivalent_ellipse: rnhm.equivalent_ellipse,
+                patch_frame: rnhm.patch_angle,
+            },
+        }
+    }
+}
+
 /// Normal-contact mode: see the module docs.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum LoadMode {
@@ -259,6 +309,14 @@ impl Default for WearGridSpec {
             y_to: 50.0,
             n: 201,
         }
+    }
+}
+
+impl Settings {
+    /// The properties of the normal model these settings select.
+    #[inline]
+    pub(crate) const fn normal_model(&self) -> NormalModel {
+        self.model.normal_model(&self.rnhm)
     }
 }
 
@@ -639,7 +697,7 @@ impl WheelsetModel {
     /// `side` after the last solve (KP/RNHM only).
     pub fn patch_scan(&self, side: usize, n: usize) -> Option<&LateralScan> {
         let w = self.result.wheels.get(side)?;
-        if n >= w.n || self.settings.model == ContactModel::Hertz {
+        if n >= w.n || !self.settings.normal_model().lateral_scan {
             return None;
         }
         Some(&self.scans[side][self.slots[side][n]])
@@ -877,7 +935,7 @@ impl WheelsetModel {
             self.result.wheels[i].stiffness =
                 self.nh_last[i].map_or(0.0, |(_, _, df)| df * self.root_gain[i]);
             self.result.wheels[i].arm = self.effective_arm(i, &pose, approach[i])
-                + if self.settings.model != ContactModel::Hertz && mode == LoadMode::RigidWheelset {
+                + if self.settings.normal_model().lateral_scan && mode == LoadMode::RigidWheelset {
                     self.arm_corr[i]
                 } else {
                     0.0
@@ -892,7 +950,7 @@ impl WheelsetModel {
         for i in 0..2 {
             for n in 0..self.result.wheels[i].n {
                 let k = self.slots[i][n];
-                if self.settings.model != ContactModel::Hertz && self.scans[i][k].truncated() {
+                if self.settings.normal_model().lateral_scan && self.scans[i][k].truncated() {
                     status |= STATUS_PATCH_TRUNCATED;
                 }
             }
@@ -953,7 +1011,7 @@ impl WheelsetModel {
     /// KP/RNHM patch at the wheel point the lateral scan found on that strip.
     fn wear_all(&mut self, inp: &Inputs) {
         let speed = regularised_speed(inp.kin.speed);
-        let hertz = self.settings.model == ContactModel::Hertz;
+        let hertz = !self.settings.normal_model().lateral_scan;
         for i in 0..2 {
             let grid_ref = self.wear_grid[i].reference().clone();
             let rev = &mut self.wear_rev[i];
@@ -1239,7 +1297,7 @@ impl WheelsetModel {
             }
         }
         let st = self.settings;
-        let rnhm_on = st.model == ContactModel::RNHM;
+        let nm = st.normal_model();
         let e_star = st.elastic.e_star();
         let mut taken = [(0.0f64, 0.0f64); MAX_PATCHES];
         let mut n_taken = 0;
@@ -1255,7 +1313,7 @@ impl WheelsetModel {
             if !scan.is_valid() {
                 continue;
             }
-            let (eps, force_factor) = if rnhm_on && st.rnhm.hertz_reduction {
+            let (eps, force_factor) = if nm.reduction_factor {
                 scan.ensure(geo, &self.asm, EPS_PRELIM * delta);
                 rnhm::reduction_and_force_factor(scan, delta)
             } else {
@@ -1296,7 +1354,7 @@ impl WheelsetModel {
             taken[n_taken] = iv;
             n_taken += 1;
             let c = &geo.candidates()[k];
-            let (angle, cs, cx) = if patch_frame(&st) {
+            let (angle, cs, cx) = if nm.patch_frame {
                 let pc = rnhm::pressure_centre(&self.grids[i][k], scan);
                 (pc.angle, pc.s, pc.x)
             } else {
@@ -1327,7 +1385,7 @@ impl WheelsetModel {
 
     /// Vertical normal force of wheel i at extra vertical approach d, and its derivative.
     fn wheel_vertical(&mut self, i: usize, d: f64) -> (f64, f64) {
-        if self.settings.model != ContactModel::Hertz {
+        if self.settings.normal_model().lateral_scan {
             return self.nonhertz_wheel(i, d);
         }
         let mut f = 0.0;
@@ -1366,7 +1424,7 @@ impl WheelsetModel {
     /// The root of wheel i's vertical force = `load` above its first contact at d0.
     fn approach_from(&mut self, i: usize, load: f64, d0: f64) -> Option<f64> {
         let tol = self.settings.solve.load;
-        if self.settings.model != ContactModel::Hertz {
+        if self.settings.normal_model().lateral_scan {
             // KP/RNHM: N(d) is continuous and increasing but not ∝ δ^{3/2} on conformal gaps
             // Start at d = 0 when the wheel already interpenetrates (d0 < 0): in the rigid-wheelset
             // iteration (and in a warm-started solve) the pose carries the load up to a small
@@ -1491,7 +1549,7 @@ impl WheelsetModel {
         self.geometry_at(&pose, inp);
         let tol = self.pose_tolerance();
         let roll_step = self.last_roll_step.take();
-        if self.settings.model == ContactModel::Hertz {
+        if !self.settings.normal_model().lateral_scan {
             let dl = self.wheel_approach(0, loads[0])?;
             let dr = self.wheel_approach(1, loads[1])?;
             let (al, ar) = (
@@ -1790,7 +1848,7 @@ impl WheelsetModel {
 
     /// Normal solution of every candidate: approach, Hertz ellipse. Fills `result.wheels[i].patches`.
     fn normal_all(&mut self, approach: &[f64; 2]) {
-        if self.settings.model != ContactModel::Hertz {
+        if self.settings.normal_model().lateral_scan {
             self.normal_all_nonhertz(approach);
             return;
         }
@@ -1851,7 +1909,7 @@ impl WheelsetModel {
                     continue;
                 }
                 let kp = nh.kp;
-                let (a, b) = if st.model == ContactModel::RNHM && st.rnhm.equivalent_ellipse {
+                let (a, b) = if st.normal_model().equivalent_ellipse {
                     rnhm::equivalent_ellipse(&self.grids[i][k])
                 } else {
                     kp.kp_ellipse()
@@ -1915,13 +1973,14 @@ impl WheelsetModel {
         let k = self.slots[i][n];
         let pk = self.kinematics(i, pose, inp, omega, &pr.geo);
         let s = self.settings;
+        let nm = s.normal_model();
         let grid = &mut self.grids[i][k];
-        if s.model == ContactModel::Hertz {
+        if !nm.lateral_scan {
             grid.fill_ellipse(pr.a, pr.b, pr.normal, s.strips, s.elements, s.bound);
         }
-        match (s.rigid_slip.surface(), s.model) {
+        match (s.rigid_slip.surface(), nm.lateral_scan) {
             (None, _) => rigid_slip::set_plane(grid),
-            (Some(surface), ContactModel::Hertz) => rigid_slip::set_curved_quadratic(
+            (Some(surface), false) => rigid_slip::set_curved_quadratic(
                 grid,
                 surface,
                 pr.geo.kappa_wheel,
@@ -1929,7 +1988,7 @@ impl WheelsetModel {
                 pk.omega_lateral,
                 pk.speed,
             ),
-            (Some(surface), _) => rigid_slip::set_curved_from_scan(
+            (Some(surface), true) => rigid_slip::set_curved_from_scan(
                 grid,
                 &self.scans[i][k],
                 surface,
@@ -1943,7 +2002,7 @@ impl WheelsetModel {
         // longitudinal rigid slip stays O's too (folded into the strips' extra term), so that
         // w_x(y) keeps its exact form: w_x = ξ_O − (y − y_c) φ̄ + [w_x,extra + (φ̄ − φ_O)(y − y_c)].
         let mut creep = pk.creep;
-        if s.model != ContactModel::Hertz && patch_frame(&s) {
+        if nm.patch_frame {
             let mut g = pr.geo;
             g.normal = pr.normal_dir;
             g.angle = pr.angle;
@@ -2162,18 +2221,6 @@ fn flat_gap(geo: &WheelGeometry, asm: &Assembly, k: usize) -> bool {
         }
     }
     false
-}
-
-/// Whether a non-Hertzian patch has its own frame: the force along the pressure-weighted normal at
-/// the pressure centre, the lateral creepage and spin along that normal (KP always, RNHM with its
-/// improvement 1 on). Without it a flat gap's initial contact point, jumping between two nearly
-/// equal minima, makes the lateral force jump (docs/models.md).
-fn patch_frame(s: &Settings) -> bool {
-    match s.model {
-        ContactModel::Hertz => false,
-        ContactModel::KP => true,
-        ContactModel::RNHM => s.rnhm.patch_angle,
-    }
 }
 
 fn floored_b(c: &PatchGeometry) -> f64 {
