@@ -1,6 +1,9 @@
 //! Pipeline step 4: each wheel's force and moment on the wheelset (track frame) from its patches.
 
-use super::*;
+use super::WheelsetModel;
+use super::result::PatchResult;
+use crate::geometry::Side;
+use crate::vec3::cross;
 
 impl WheelsetModel {
     /// Track-frame forces and moments of every patch and wheel.

@@ -1,7 +1,10 @@
 //! Pipeline step 2 in the load modes: the approaches that carry the wheel loads (per wheel) and
 //! the rigid wheelset's pose (z and roll) that carries them (Newton, with a bracketed fallback).
 
-use super::*;
+use super::WheelsetModel;
+use super::settings::Inputs;
+use crate::geometry::{Pose, Side};
+use crate::normal::kp;
 
 /// Newton iterations of the rigid wheelset's pose before the bracketed roll search takes over.
 const RIGID_NEWTON_ITERATIONS: usize = 25;
@@ -289,7 +292,7 @@ impl WheelsetModel {
     }
 
     /// Tolerance (mm) on the wheels' vertical displacement in the rigid-wheelset solve
-    /// ([`SolveTolerances::pose_mm`]).
+    /// ([`super::SolveTolerances::pose_mm`]).
     pub(super) fn pose_tolerance(&self) -> f64 {
         self.settings.solve.pose_mm
     }

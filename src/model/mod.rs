@@ -75,7 +75,6 @@ mod tangential;
 mod wear;
 
 pub use normal::ContactModel;
-use normal::NormalModel;
 pub use result::{
     MIN_PATCH_LOAD, MIN_WHEEL_LOAD, PatchResult, STATUS_CLAMPED, STATUS_CONFORMAL, STATUS_FLAT_GAP,
     STATUS_NOT_CONVERGED, STATUS_PATCH_TRUNCATED, STATUS_PROFILE_END, STATUS_TWO_POINT,
@@ -84,25 +83,14 @@ pub use result::{
 pub use settings::{Inputs, LoadMode, OmegaMode, Settings, SolveTolerances, WearGridSpec};
 
 use crate::geometry::scan::LateralScan;
-use crate::geometry::{
-    Assembly, MAX_PATCHES, PatchGeometry, Pose, RailDisplacement, Side, WheelGeometry,
-};
-use crate::normal::kp::{self, EPS_KP, KpPatch};
+use crate::geometry::{Assembly, MAX_PATCHES, Pose, RailDisplacement, WheelGeometry};
+use crate::normal::HertzShape;
+use crate::normal::kp::KpPatch;
 pub use crate::normal::rnhm::RnhmOptions;
-use crate::normal::rnhm::{self, EPS_PRELIM};
-use crate::normal::{Elastic, HertzShape};
-use crate::profile::Profile;
-use crate::tangential::creepage::{
-    Kinematics, PatchKinematics, RailVelocity, patch_kinematics, regularised_speed,
-};
-use crate::tangential::fastsim::{
-    DEFAULT_ELEMENTS, DEFAULT_STRIPS, PatchGrid, RollingDirection, TractionBound,
-};
-use crate::tangential::rigid_slip;
+use crate::tangential::TangentialResult;
+use crate::tangential::fastsim::PatchGrid;
 pub use crate::tangential::rigid_slip::RigidSlip;
-use crate::tangential::{Creepages, PatchElastic, TangentialModel, TangentialResult};
-use crate::vec3::{cross, dot};
-use crate::wear::{ProfileWearGrid, WearSettings, strip_depth_per_revolution};
+use crate::wear::ProfileWearGrid;
 
 /// The non-Hertzian solution of one candidate (slot) of a wheel.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]

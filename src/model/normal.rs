@@ -3,7 +3,11 @@
 //! vertical force at an approach (Hertz per contact point, KP/RNHM per patch from the lateral
 //! scan) and the normal solution of every patch.
 
-use super::*;
+use super::result::{MIN_PATCH_LOAD, PatchResult, STATUS_CONFORMAL, STATUS_FLAT_GAP};
+use super::{NhPatch, WheelsetModel};
+use crate::geometry::{Assembly, MAX_PATCHES, WheelGeometry};
+use crate::normal::kp;
+use crate::normal::rnhm::{self, EPS_PRELIM, RnhmOptions};
 
 /// The normal contact model (see the [`crate::model`] docs).
 #[allow(clippy::upper_case_acronyms)]
@@ -30,7 +34,7 @@ pub(crate) struct NormalModel {
     /// the scan follow from it.
     pub lateral_scan: bool,
     /// RNHM's geometry-dependent reduction factor ε and force factor
-    /// ([`rnhm::reduction_and_force_factor`]) instead of the fixed [`Settings::kp_epsilon`].
+    /// ([`rnhm::reduction_and_force_factor`]) instead of the fixed [`super::Settings::kp_epsilon`].
     pub reduction_factor: bool,
     /// The creep coefficients from RNHM's equivalent ellipse ([`rnhm::equivalent_ellipse`])
     /// instead of KP's own ellipse.

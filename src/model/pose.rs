@@ -2,14 +2,17 @@
 //! each wheel touching its rail (per-wheel mode), and the start of each contact point's lateral
 //! scan for the non-Hertzian models.
 
-use super::*;
+use super::WheelsetModel;
+use super::settings::Inputs;
+use crate::geometry::{MAX_PATCHES, PatchGeometry, Pose, Side};
+use crate::normal::HertzShape;
 
 /// The lateral scans sample at once the region h̃ < SCAN_AHEAD × the expected approach.
 const SCAN_AHEAD: f64 = 0.7;
 /// A pose whose wheels moved by less than this (mm: |Δz| + [`NEAR_ARM`]·|Δroll|) from the last
 /// geometry's, at the same lateral position, yaw and rails, where a contact point lies within
 /// [`NEAR_POINT_MM`] of where it was, samples the scan of that point from the last one's samples
-/// ([`LateralScan::reset_near`]: the same roots from closer starts).
+/// ([`crate::geometry::scan::LateralScan::reset_near`]: the same roots from closer starts).
 const NEAR_POSE_MM: f64 = 1e-3;
 /// See [`NEAR_POSE_MM`] (mm of wheel profile coordinate).
 const NEAR_POINT_MM: f64 = 0.1;

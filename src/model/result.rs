@@ -1,6 +1,7 @@
 //! What a step returns: the per-patch, per-wheel and wheelset results and their status bits.
 
-use super::*;
+use crate::geometry::{MAX_PATCHES, PatchGeometry, Pose};
+use crate::tangential::Creepages;
 
 /// Status bit: an input was clamped to its valid range (set by the FMU layer).
 pub const STATUS_CLAMPED: u32 = 1;
@@ -116,7 +117,7 @@ pub struct WheelResult {
     /// Vertical part of the patches' creep forces, Σ T_lat sin δ (N): what the load modes
     /// subtracted from the load for the normal solve.
     pub creep_vertical: f64,
-    /// The gain of the load root's derivative estimate measured in this solve ([`Inputs::root_gain`]).
+    /// The gain of the load root's derivative estimate measured in this solve ([`super::Inputs::root_gain`]).
     pub root_gain: f64,
     /// Load modes: dF_z/dd at the solution (N/mm of vertical approach; 0 when not known).
     pub stiffness: f64,

@@ -1,7 +1,16 @@
 //! What a model is built from and what one step takes: the settings (normal model, load and ω
 //! modes, tolerances, wear grid) and the inputs of one evaluation.
 
-use super::*;
+use super::normal::{ContactModel, NormalModel};
+use crate::geometry::{Pose, RailDisplacement};
+use crate::normal::Elastic;
+use crate::normal::kp::EPS_KP;
+use crate::normal::rnhm::RnhmOptions;
+use crate::tangential::TangentialModel;
+use crate::tangential::creepage::{Kinematics, RailVelocity};
+use crate::tangential::fastsim::{DEFAULT_ELEMENTS, DEFAULT_STRIPS, TractionBound};
+use crate::tangential::rigid_slip::RigidSlip;
+use crate::wear::WearSettings;
 
 /// Normal-contact mode: see the module docs.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -56,7 +65,7 @@ pub struct Settings {
     /// Compute the wear (depth per revolution) in every solve; off saves ≈ 10 % of a dynamics
     /// step when nothing reads it (the rigid-slip trace is kept either way).
     pub wear_enabled: bool,
-    /// Keep the per-element tangential states of every patch ([`WheelsetModel::patch_distribution`]);
+    /// Keep the per-element tangential states of every patch ([`super::WheelsetModel::patch_distribution`]);
     /// the strip model's forces, frictional work and wear do not need them (off saves ≈ 9 % of an
     /// RNHM step; the FMU and the C API, which do not expose them, turn it off).
     pub element_states: bool,
@@ -168,16 +177,16 @@ pub struct Inputs {
     /// Rail velocities, left and right.
     pub rail_velocities: [RailVelocity; 2],
     /// Load modes: the expected vertical parts of the creep forces per wheel (N), the start of
-    /// their fixed-point iteration — pass the previous step's [`WheelResult::creep_vertical`] to
+    /// their fixed-point iteration — pass the previous step's [`super::WheelResult::creep_vertical`] to
     /// warm-start a sequence of solves (0 = none).
     pub creep_vertical: [f64; 2],
     /// Load modes: the gain of each wheel's derivative estimate in its load root (KP/RNHM), the
-    /// previous step's [`WheelResult::root_gain`] (1 = none): the warm root's first Newton step
+    /// previous step's [`super::WheelResult::root_gain`] (1 = none): the warm root's first Newton step
     /// then lands within the tolerance where it would otherwise need a third evaluation.
     pub root_gain: [f64; 2],
     /// Load modes, a warm start from the previous step: its loads (N), each wheel's stiffness
-    /// dF_z/dd at its solution (N/mm) and effective arm (mm) ([`WheelResult::stiffness`],
-    /// [`WheelResult::arm`]). The rigid wheelset's start pose is moved by the approach the change
+    /// dF_z/dd at its solution (N/mm) and effective arm (mm) ([`super::WheelResult::stiffness`],
+    /// [`super::WheelResult::arm`]). The rigid wheelset's start pose is moved by the approach the change
     /// of the loads needs, so that the first geometry is the solution's (0 stiffness = none).
     pub prev_loads: [f64; 2],
     /// See `prev_loads`.

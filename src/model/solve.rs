@@ -2,7 +2,13 @@
 //! outer iteration over geometry, normal solve, creep forces and their vertical parts, then the
 //! forces and the wear.
 
-use super::*;
+use super::WheelsetModel;
+use super::result::{
+    MIN_WHEEL_LOAD, STATUS_CONFORMAL, STATUS_FLAT_GAP, STATUS_NOT_CONVERGED,
+    STATUS_PATCH_TRUNCATED, STATUS_PROFILE_END, STATUS_TWO_POINT, WheelsetResult,
+};
+use super::settings::{Inputs, LoadMode, OmegaMode};
+use crate::geometry::Side;
 
 /// The most passes of the load solve (its fixed point on the creep forces' vertical parts).
 const MAX_OUTER: usize = 30;

@@ -1,8 +1,14 @@
 //! Pipeline step 3: the creepages from the kinematics, the rigid slip and the tangential solution
 //! of every patch, and the free-rolling ω.
 
+use super::WheelsetModel;
 use super::forces::patch_moment;
-use super::*;
+use super::settings::Inputs;
+use crate::geometry::{PatchGeometry, Pose, Side};
+use crate::tangential::creepage::{PatchKinematics, patch_kinematics};
+use crate::tangential::fastsim::RollingDirection;
+use crate::tangential::{PatchElastic, rigid_slip};
+use crate::vec3::dot;
 
 impl WheelsetModel {
     pub(super) fn kinematics(

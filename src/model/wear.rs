@@ -1,7 +1,12 @@
 //! Pipeline step 5: the wear depth per revolution of every patch's strips on the wheels' wear
 //! grids, and the rigid-slip trace.
 
-use super::*;
+use super::WheelsetModel;
+use super::result::STATUS_WEAR_OFF_GRID;
+use super::settings::Inputs;
+use crate::profile::Profile;
+use crate::tangential::creepage::regularised_speed;
+use crate::wear::{ProfileWearGrid, strip_depth_per_revolution};
 
 impl WheelsetModel {
     /// Put the wear grids on reference profiles (left, right) instead of the assembly's wheels:
