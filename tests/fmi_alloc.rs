@@ -112,3 +112,67 @@ fn steps_with_the_wear_outputs_allocate_nothing_and_a_profile_update_does() {
         drop(c);
     }
 }
+
+/// Model exchange: an integrator's stages (fmi2SetTime, fmi2SetReal, fmi2GetReal),
+/// fmi2CompletedIntegratorStep and fmi2GetDirectionalDerivative allocate nothing once running.
+#[test]
+fn model_exchange_steps_and_derivatives_allocate_nothing() {
+    use wheel_rail_wear::fmi2::export::{
+        fmi2CompletedIntegratorStep, fmi2EnterContinuousTimeMode, fmi2GetDirectionalDerivative,
+        fmi2NewDiscreteStates, fmi2SetTime,
+    };
+    let outs = [vr("left.Fy"), vr("left.Fz"), vr("right.Fy"), vr("right.Mz")];
+    let knowns = [vr("ws.y"), vr("ws.z"), vr("ws.yaw")];
+    let set = [vr("ws.y"), vr("ws.vy")];
+    for (normal, model) in [(1, 1), (1, 3), (2, 3)] {
+        let log = Log::default();
+        let c = Fmu::new_me("alloc-me", &log);
+        assert_eq!(
+            c.set_ints(&[(vr("normalMode"), normal), (vr("contactModel"), model)]),
+            0
+        );
+        assert_eq!(c.set_reals(&[(vr("ws.y"), 2e-3), (vr("ws.z"), -8e-5)]), 0);
+        assert_eq!(c.initialise(), 0);
+        let mut info = wheel_rail_wear::fmi2::types::EventInfo2::default();
+        let (mut buf, mut dv) = ([0.0; 4], [0.0; 4]);
+        let run = |k0: usize, n: usize, buf: &mut [f64; 4], dv: &mut [f64; 4]| {
+            let before = allocations();
+            for k in k0..k0 + n {
+                let t = (k + 1) as f64 * 1e-3;
+                let x = [2e-3 + 1e-3 * (t * 40.0).sin(), 0.04 * (t * 40.0).cos()];
+                let (mut e, mut term) = (0, 0);
+                // SAFETY: a live instance; arrays of the lengths passed.
+                unsafe {
+                    assert_eq!(fmi2SetTime(c.raw(), t - 5e-4), 0);
+                    assert_eq!(fmi2SetReal(c.raw(), set.as_ptr(), 2, x.as_ptr()), 0);
+                    assert!(fmi2GetReal(c.raw(), outs.as_ptr(), 4, buf.as_mut_ptr()) <= 1);
+                    assert!(
+                        fmi2GetDirectionalDerivative(
+                            c.raw(),
+                            outs.as_ptr(),
+                            4,
+                            knowns.as_ptr(),
+                            3,
+                            [1.0, 0.5, 0.1].as_ptr(),
+                            dv.as_mut_ptr()
+                        ) <= 1
+                    );
+                    assert_eq!(fmi2SetTime(c.raw(), t), 0);
+                    assert!(fmi2CompletedIntegratorStep(c.raw(), 1, &mut e, &mut term) <= 1);
+                }
+            }
+            allocations() - before
+        };
+        // SAFETY: a live instance; the info is writable.
+        unsafe {
+            assert_eq!(fmi2NewDiscreteStates(c.raw(), &mut info), 0);
+            assert_eq!(fmi2EnterContinuousTimeMode(c.raw()), 0);
+        }
+        run(0, 5, &mut buf, &mut dv);
+        assert_eq!(
+            run(5, 20, &mut buf, &mut dv),
+            0,
+            "normalMode {normal}, contactModel {model}"
+        );
+    }
+}
