@@ -18,6 +18,7 @@ pub mod model;
 pub mod normal;
 pub mod patch_grid;
 pub mod profile;
+pub mod roots;
 pub mod tangential;
 pub mod vec3;
 pub mod wear;

@@ -58,6 +58,7 @@ pub mod scan;
 mod search;
 
 use crate::profile::Profile;
+use crate::roots::{Illinois, illinois};
 use std::sync::Arc;
 
 pub use search::{LocusPoint, MAX_PATCHES, PatchGeometry, StripGap, StripWarm, WheelGeometry};
@@ -477,41 +478,22 @@ impl Assembly {
                 fa = right_gap(a, &mut z, out)?;
             }
         }
-        let mut last = 0i8;
-        for _ in 0..200 {
-            let m = if (fb - fa).abs() > 0.0 {
-                (a * fb - b * fa) / (fb - fa)
-            } else {
-                0.5 * (a + b)
-            };
-            let m = if m > a.min(b) && m < a.max(b) {
+        let closed = illinois(
+            (a, fa),
+            (b, fb),
+            200,
+            |m| right_gap(m, &mut z, out),
+            |_, fm, a, b| fm.abs() < tol || (b - a).abs() < 1e-13,
+        )?;
+        let m = match closed {
+            Illinois::Converged { x, .. } => x,
+            Illinois::Exhausted { a, b, .. } => {
+                // a jump in the gap function: the two-point pose is the limit of the bracket
+                let m = 0.5 * (a + b);
+                right_gap(m, &mut z, out)?;
                 m
-            } else {
-                0.5 * (a + b)
-            };
-            let fm = right_gap(m, &mut z, out)?;
-            if fm.abs() < tol || (b - a).abs() < 1e-13 {
-                return Some(Pose { y, z, roll: m, yaw });
             }
-            if fm * fa > 0.0 {
-                a = m;
-                fa = fm;
-                if last == -1 {
-                    fb *= 0.5;
-                }
-                last = -1;
-            } else {
-                b = m;
-                fb = fm;
-                if last == 1 {
-                    fa *= 0.5;
-                }
-                last = 1;
-            }
-        }
-        // a jump in the gap function: the two-point pose is the limit of the bracket
-        let m = 0.5 * (a + b);
-        right_gap(m, &mut z, out)?;
+        };
         Some(Pose { y, z, roll: m, yaw })
     }
 }

@@ -5,6 +5,7 @@ use super::WheelsetModel;
 use super::settings::Inputs;
 use crate::geometry::{Pose, Side};
 use crate::normal::kp;
+use crate::roots::{Illinois, illinois};
 
 /// Newton iterations of the rigid wheelset's pose before the bracketed roll search takes over.
 const RIGID_NEWTON_ITERATIONS: usize = 25;
@@ -369,42 +370,21 @@ impl WheelsetModel {
             }
             track(fb, b, z, &mut best);
         }
-        let mut last = 0i8;
-        let mut m = 0.5 * (a + b);
-        let mut fm = f64::INFINITY;
-        for _ in 0..200 {
-            m = if fb != fa {
-                (a * fb - b * fa) / (fb - fa)
-            } else {
-                0.5 * (a + b)
-            };
-            if !(m > a.min(b) && m < a.max(b)) {
-                m = 0.5 * (a + b);
-            }
-            fm = match residual(self, m, &mut z) {
-                Some(f) => f,
-                None => return (start, false),
-            };
-            track(fm, m, z, &mut best);
-            if fm.abs() < tol || (b - a).abs() < 1e-14 {
-                break;
-            }
-            if fm * fa > 0.0 {
-                a = m;
-                fa = fm;
-                if last == -1 {
-                    fb *= 0.5;
-                }
-                last = -1;
-            } else {
-                b = m;
-                fb = fm;
-                if last == 1 {
-                    fa *= 0.5;
-                }
-                last = 1;
-            }
-        }
+        let closed = illinois(
+            (a, fa),
+            (b, fb),
+            200,
+            |m| {
+                let fm = residual(self, m, &mut z)?;
+                track(fm, m, z, &mut best);
+                Some(fm)
+            },
+            |_, fm, a, b| fm.abs() < tol || (b - a).abs() < 1e-14,
+        );
+        let (m, fm) = match closed {
+            Some(Illinois::Converged { x, fx } | Illinois::Exhausted { x, fx, .. }) => (x, fx),
+            None => return (start, false),
+        };
         if fm.abs() < 10.0 * tol {
             // the geometry of the last residual evaluation is that of (m, z)
             return (

@@ -5,6 +5,7 @@ use super::WheelsetModel;
 use super::forces::patch_moment;
 use super::settings::Inputs;
 use crate::geometry::{PatchGeometry, Pose, Side};
+use crate::roots::{Illinois, illinois};
 use crate::tangential::creepage::{PatchKinematics, patch_kinematics};
 use crate::tangential::fastsim::RollingDirection;
 use crate::tangential::{PatchElastic, rigid_slip};
@@ -196,42 +197,18 @@ impl WheelsetModel {
                 return None;
             }
         }
-        let mut last = 0i8;
-        for _ in 0..100 {
-            let m = if fb != fa {
-                (a * fb - b * fa) / (fb - fa)
-            } else {
-                0.5 * (a + b)
-            };
-            let m = if m > a.min(b) && m < a.max(b) {
-                m
-            } else {
-                0.5 * (a + b)
-            };
-            let fm = f(self, m);
-            if !fm.is_finite() {
-                return None;
-            }
+        let closed = illinois(
+            (a, fa),
+            (b, fb),
+            100,
+            |m| Some(f(self, m)).filter(|fm| fm.is_finite()),
             // the last evaluation is at the returned ω: the patches hold its solution
-            if fm.abs() <= t_tol || (b - a).abs() < 1e-12 * scale {
-                return Some(m);
-            }
-            if fm * fa > 0.0 {
-                a = m;
-                fa = fm;
-                if last == -1 {
-                    fb *= 0.5;
-                }
-                last = -1;
-            } else {
-                b = m;
-                fb = fm;
-                if last == 1 {
-                    fa *= 0.5;
-                }
-                last = 1;
-            }
-        }
+            |_, fm, a, b| fm.abs() <= t_tol || (b - a).abs() < 1e-12 * scale,
+        )?;
+        let (a, b) = match closed {
+            Illinois::Converged { x, .. } => return Some(x),
+            Illinois::Exhausted { a, b, .. } => (a, b),
+        };
         let m = 0.5 * (a + b);
         f(self, m);
         Some(m)
