@@ -3,7 +3,10 @@
 //! Given a bracket `[a, b]` whose residuals `fa`, `fb` have opposite signs, each step takes the
 //! false-position point `m = (a·fb − b·fa) / (fb − fa)` (the root of the chord), or the midpoint
 //! when the chord is flat (`fb == fa`, or either residual NaN) or its root does not lie strictly
-//! inside the bracket. The end whose residual has the sign of `f(m)` moves to `m`; when the same
+//! inside the bracket. The end whose residual has the sign of `f(m)` moves to `m` ([`illinois`]:
+//! `a` when `f(m)·f(a) > 0`, else `b`; [`illinois_increasing`], for a bracket with `f(a) < 0 <
+//! f(b)`: `a` when `f(m) < 0`, else `b` — the two tests differ only where the product
+//! underflows, and each is kept as the loops it replaced wrote it); when the same
 //! end moves twice in a row the residual kept at the other end is halved (the Illinois
 //! modification), which removes the one-sided convergence of plain false position and gives
 //! superlinear convergence (order ≈ 1.44) on a simple root.
@@ -33,13 +36,38 @@ pub enum Illinois {
 /// Close the bracket `(a, fa)`, `(b, fb)` (residuals of opposite signs) by Illinois false
 /// position with a midpoint fallback; see the module documentation. `f` evaluates the residual
 /// (`None` aborts), `done(x, fx, a, b)` is the caller's termination test, at most `max_iter`
-/// evaluations are made (`max_iter` ≥ 1).
+/// evaluations are made (`max_iter` ≥ 1). The end with the residual of f(m)'s sign is the one
+/// with `f(m)·f(a) > 0`.
 pub fn illinois(
+    a: (f64, f64),
+    b: (f64, f64),
+    max_iter: usize,
+    f: impl FnMut(f64) -> Option<f64>,
+    done: impl FnMut(f64, f64, f64, f64) -> bool,
+) -> Option<Illinois> {
+    run(a, b, max_iter, f, done, |fm, fa| fm * fa > 0.0)
+}
+
+/// [`illinois`] for a bracket `(a, fa)`, `(b, fb)` with `fa < 0 < fb`: `a` moves when `f(m) < 0`.
+pub fn illinois_increasing(
+    a: (f64, f64),
+    b: (f64, f64),
+    max_iter: usize,
+    f: impl FnMut(f64) -> Option<f64>,
+    done: impl FnMut(f64, f64, f64, f64) -> bool,
+) -> Option<Illinois> {
+    run(a, b, max_iter, f, done, |fm, _| fm < 0.0)
+}
+
+/// The iteration of [`illinois`] and [`illinois_increasing`]; `at_a(fm, fa)` says whether m
+/// replaces a.
+fn run(
     (mut a, mut fa): (f64, f64),
     (mut b, mut fb): (f64, f64),
     max_iter: usize,
     mut f: impl FnMut(f64) -> Option<f64>,
     mut done: impl FnMut(f64, f64, f64, f64) -> bool,
+    at_a: impl Fn(f64, f64) -> bool,
 ) -> Option<Illinois> {
     let mut last = 0i8;
     let (mut m, mut fm) = (0.5 * (a + b), f64::NAN);
@@ -56,7 +84,7 @@ pub fn illinois(
         if done(m, fm, a, b) {
             return Some(Illinois::Converged { x: m, fx: fm });
         }
-        if fm * fa > 0.0 {
+        if at_a(fm, fa) {
             a = m;
             fa = fm;
             if last == -1 {

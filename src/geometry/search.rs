@@ -4,6 +4,7 @@
 
 use super::{Assembly, Pose, RailDisplacement, Side};
 use crate::profile::Profile;
+use crate::roots::{Illinois, illinois_increasing};
 
 /// Most contact points kept per wheel (tread, gauge corner, flange, and one spare).
 pub const MAX_PATCHES: usize = 4;
@@ -949,8 +950,8 @@ fn refine(
 ) -> Refined {
     // Bracketed root of g'(u) (Illinois false position with bisection fallback).
     let (mut a, mut b) = (lo, hi);
-    let (ga, mut fa, _, _) = gap(pl, wheel, rail, rr, a);
-    let (gb, mut fb, _, _) = gap(pl, wheel, rail, rr, b);
+    let (ga, fa, _, _) = gap(pl, wheel, rail, rr, a);
+    let (gb, fb, _, _) = gap(pl, wheel, rail, rr, b);
     // at an end of the overlap with the gap still falling toward it: the minimum is the end
     if lo_is_end && fa >= 0.0 && ga.is_finite() && ga <= gb {
         return Refined::AtEnd(ga);
@@ -960,35 +961,19 @@ fn refine(
     }
     // otherwise a bracket whose slopes do not change sign (g wiggles inside it, e.g. at a junction
     // of a conformal and a non-conformal arc) goes to the golden-section search below
-    let mut u;
+    let u;
     if fa < 0.0 && fb > 0.0 {
-        let mut side = 0i8;
-        u = 0.5 * (a + b);
-        for _ in 0..60 {
-            u = (a * fb - b * fa) / (fb - fa);
-            if !(u > a && u < b) {
-                u = 0.5 * (a + b);
-            }
-            let (_, fu, _, _) = gap(pl, wheel, rail, rr, u);
-            if fu.abs() < 1e-14 || (b - a) < 1e-11 {
-                break;
-            }
-            if fu < 0.0 {
-                a = u;
-                fa = fu;
-                if side == -1 {
-                    fb *= 0.5;
-                }
-                side = -1;
-            } else {
-                b = u;
-                fb = fu;
-                if side == 1 {
-                    fa *= 0.5;
-                }
-                side = 1;
-            }
-        }
+        let closed = illinois_increasing(
+            (a, fa),
+            (b, fb),
+            60,
+            |u| Some(gap(pl, wheel, rail, rr, u).1),
+            |_, fu, a, b| fu.abs() < 1e-14 || (b - a) < 1e-11,
+        );
+        u = match closed {
+            Some(Illinois::Converged { x, .. } | Illinois::Exhausted { x, .. }) => x,
+            None => unreachable!("the slope is always evaluated"),
+        };
     } else {
         // golden section on g itself
         let gr = 0.5 * (5f64.sqrt() - 1.0);

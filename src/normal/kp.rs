@@ -52,6 +52,7 @@
 use super::influence::pressure_integral;
 use crate::geometry::scan::LateralScan;
 use crate::patch_grid::PatchGrid;
+use crate::roots::{Illinois, illinois_increasing};
 use std::f64::consts::PI;
 
 /// Kik and Piotrowski's constant virtual-penetration reduction factor.
@@ -234,38 +235,25 @@ pub fn monotone_root(
     if (vb - target).abs() <= rel_tol * target {
         return Some(b);
     }
-    let mut last = 0i8;
-    for _ in 0..200 {
-        let mut m = if fb != fa {
-            (a * fb - b * fa) / (fb - fa)
-        } else {
-            0.5 * (a + b)
-        };
-        if !(m > a.min(b) && m < a.max(b)) {
-            m = 0.5 * (a + b);
-        }
-        let vm = f(m);
-        if (vm - target).abs() <= rel_tol * target || (b - a).abs() <= 1e-15 * b.abs().max(1e-12) {
-            return Some(m);
-        }
-        let fm = phi(vm);
-        if fm < 0.0 {
-            a = m;
-            fa = fm;
-            if last == -1 {
-                fb *= 0.5;
-            }
-            last = -1;
-        } else {
-            b = m;
-            fb = fm;
-            if last == 1 {
-                fa *= 0.5;
-            }
-            last = 1;
-        }
+    // the force at the last point, for the tolerance test on it
+    let v = std::cell::Cell::new(vb);
+    let closed = illinois_increasing(
+        (a, fa),
+        (b, fb),
+        200,
+        |m| {
+            v.set(f(m));
+            Some(phi(v.get()))
+        },
+        |_, _, a, b| {
+            (v.get() - target).abs() <= rel_tol * target
+                || (b - a).abs() <= 1e-15 * b.abs().max(1e-12)
+        },
+    )?;
+    match closed {
+        Illinois::Converged { x, .. } => Some(x),
+        Illinois::Exhausted { a, b, .. } => Some(0.5 * (a + b)),
     }
-    Some(0.5 * (a + b))
 }
 
 /// What [`warm_root`] found: the root, the evaluations it took, and the measured gain of the
