@@ -293,56 +293,30 @@ pub struct WheelsetOutput {
     pub get: fn(&WrwResult) -> f64,
 }
 
+/// A Real output row of each wheel or each of its patches, read from `T` (the wheel's result, a
+/// patch's, or the wheel's wear summary).
+pub struct SideOutput<T> {
+    /// The name after `left.` / `right.` (a patch's: after `S.pk.`).
+    pub suffix: &'static str,
+    /// Offset q in the wheel's (the patch's) value-reference block.
+    pub q: u32,
+    /// Unit.
+    pub unit: &'static str,
+    /// Documented range (min, max): an evaluation or step that takes the output outside it is
+    /// refused (the state lies beyond the model's validity).
+    pub range: (f64, f64),
+    /// Description.
+    pub description: &'static str,
+    /// Read it.
+    pub get: fn(&T) -> f64,
+}
+
 /// A Real output of each wheel (`left.SUFFIX`, `right.SUFFIX`).
-pub struct WheelOutput {
-    /// The name after `left.` / `right.`.
-    pub suffix: &'static str,
-    /// Offset q in the wheel's value-reference block.
-    pub q: u32,
-    /// Unit.
-    pub unit: &'static str,
-    /// Documented range (min, max): an evaluation or step that takes the output outside it is
-    /// refused (the state lies beyond the model's validity).
-    pub range: (f64, f64),
-    /// Description.
-    pub description: &'static str,
-    /// Read it.
-    pub get: fn(&WrwWheel) -> f64,
-}
-
+pub type WheelOutput = SideOutput<WrwWheel>;
 /// A Real output of each tracked patch (`left.p1.SUFFIX` …).
-pub struct PatchOutput {
-    /// The name after `S.pk.`.
-    pub suffix: &'static str,
-    /// Offset q in the patch's value-reference block.
-    pub q: u32,
-    /// Unit.
-    pub unit: &'static str,
-    /// Documented range (min, max): an evaluation or step that takes the output outside it is
-    /// refused (the state lies beyond the model's validity).
-    pub range: (f64, f64),
-    /// Description.
-    pub description: &'static str,
-    /// Read it.
-    pub get: fn(&WrwPatch) -> f64,
-}
-
+pub type PatchOutput = SideOutput<WrwPatch>;
 /// A Real output of each wheel derived from its accumulated wear (`left.SUFFIX`, `right.SUFFIX`).
-pub struct WheelWearOutput {
-    /// The name after `left.` / `right.`.
-    pub suffix: &'static str,
-    /// Offset q in the wheel's value-reference block.
-    pub q: u32,
-    /// Unit.
-    pub unit: &'static str,
-    /// Documented range (min, max): an evaluation or step that takes the output outside it is
-    /// refused (the state lies beyond the model's validity).
-    pub range: (f64, f64),
-    /// Description.
-    pub description: &'static str,
-    /// Read it.
-    pub get: fn(&WearSummary) -> f64,
-}
+pub type WheelWearOutput = SideOutput<WearSummary>;
 
 /// The arrays of a wheel on its wear grid: the `a` of their value-reference block.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

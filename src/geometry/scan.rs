@@ -631,30 +631,55 @@ impl LateralScan {
         q
     }
 
-    /// The Catmull-Rom weights and sample indices of [`Self::sampled_at`] at `s` (more than one
-    /// sample).
-    #[inline]
-    fn weights(&self, s: f64) -> ([f64; 4], [usize; 4]) {
-        let u = s / self.ds + SCAN_SIDE as f64;
-        let u = u.max(self.lo as f64).min(self.hi as f64);
+    /// The Catmull-Rom cell of `s` (more than one sample): the position u clamped to the sampled
+    /// range, whether it was inside it, the interval's index i and parameter t, the neighbours'
+    /// indices and the tangents' one-sided factors at the ends.
+    #[inline(always)]
+    fn cell(&self, s: f64) -> Cell {
+        let u0 = s / self.ds + SCAN_SIDE as f64;
+        let u = u0.max(self.lo as f64).min(self.hi as f64);
         // u ≥ 0 and below the buffer's length: a signed conversion truncates the same way, in
         // fewer instructions (NaN gives 0)
         let mut i = u as i32 as usize;
         if i >= self.hi {
             i = self.hi - 1;
         }
-        let t = u - i as f64;
-        // Catmull-Rom with one-sided tangents at the ends
-        let i0 = if i > self.lo { i - 1 } else { i };
-        let i3 = if i + 2 <= self.hi { i + 2 } else { i + 1 };
+        Cell {
+            inside: u == u0,
+            i,
+            t: u - i as f64,
+            i0: if i > self.lo { i - 1 } else { i },
+            i3: if i + 2 <= self.hi { i + 2 } else { i + 1 },
+            // tangents m1 = c1 (p2 − p0), m2 = c2 (p3 − p1); one-sided at the ends
+            c1: if i > self.lo { 0.5 } else { 1.0 },
+            c2: if i + 2 <= self.hi { 0.5 } else { 1.0 },
+        }
+    }
+
+    /// The Catmull-Rom weights and sample indices of [`Self::sampled_at`] at `s` (more than one
+    /// sample).
+    #[inline]
+    fn weights(&self, s: f64) -> ([f64; 4], [usize; 4]) {
+        Self::weights_in(self.cell(s))
+    }
+
+    /// The weights and indices of the cell `c`.
+    #[inline(always)]
+    fn weights_in(c: Cell) -> ([f64; 4], [usize; 4]) {
+        let Cell {
+            i,
+            t,
+            i0,
+            i3,
+            c1,
+            c2,
+            ..
+        } = c;
         let (t2, t3) = (t * t, t * t * t);
         let h00 = 2.0 * t3 - 3.0 * t2 + 1.0;
         let h10 = t3 - 2.0 * t2 + t;
         let h01 = -2.0 * t3 + 3.0 * t2;
         let h11 = t3 - t2;
-        // tangents m1 = c1 (p2 − p0), m2 = c2 (p3 − p1); one-sided at the ends
-        let c1 = if i > self.lo { 0.5 } else { 1.0 };
-        let c2 = if i + 2 <= self.hi { 0.5 } else { 1.0 };
         // value = h00 p1 + h10 c1 (p2 − p0) + h01 p2 + h11 c2 (p3 − p1); at the ends p0 = p1 and
         // p3 = p2 make the tangents one-sided.
         (
@@ -667,31 +692,19 @@ impl LateralScan {
     /// range, where the interpolant is held constant).
     #[inline]
     fn weights_slope(&self, s: f64) -> ([f64; 4], [f64; 4], [usize; 4]) {
-        let u0 = s / self.ds + SCAN_SIDE as f64;
-        let u = u0.max(self.lo as f64).min(self.hi as f64);
-        let mut i = u as i32 as usize;
-        if i >= self.hi {
-            i = self.hi - 1;
-        }
-        let t = u - i as f64;
-        let i0 = if i > self.lo { i - 1 } else { i };
-        let i3 = if i + 2 <= self.hi { i + 2 } else { i + 1 };
-        let (t2, t3) = (t * t, t * t * t);
-        let h00 = 2.0 * t3 - 3.0 * t2 + 1.0;
-        let h10 = t3 - 2.0 * t2 + t;
-        let h01 = -2.0 * t3 + 3.0 * t2;
-        let h11 = t3 - t2;
-        let c1 = if i > self.lo { 0.5 } else { 1.0 };
-        let c2 = if i + 2 <= self.hi { 0.5 } else { 1.0 };
-        let k = if u == u0 { 1.0 / self.ds } else { 0.0 };
+        let c = self.cell(s);
+        let (w, idx) = Self::weights_in(c);
+        let t = c.t;
+        let t2 = t * t;
+        let k = if c.inside { 1.0 / self.ds } else { 0.0 };
         let d00 = (6.0 * t2 - 6.0 * t) * k;
         let d10 = (3.0 * t2 - 4.0 * t + 1.0) * k;
         let d01 = (-6.0 * t2 + 6.0 * t) * k;
         let d11 = (3.0 * t2 - 2.0 * t) * k;
         (
-            [-h10 * c1, h00 - h11 * c2, h01 + h10 * c1, h11 * c2],
-            [-d10 * c1, d00 - d11 * c2, d01 + d10 * c1, d11 * c2],
-            [i0, i, i + 1, i3],
+            w,
+            [-d10 * c.c1, d00 - d11 * c.c2, d01 + d10 * c.c1, d11 * c.c2],
+            idx,
         )
     }
 
@@ -900,4 +913,15 @@ impl LateralScan {
             open: true,
         }
     }
+}
+/// A Catmull-Rom cell of the scan's samples ([`LateralScan::cell`]).
+#[derive(Clone, Copy)]
+struct Cell {
+    inside: bool,
+    i: usize,
+    t: f64,
+    i0: usize,
+    i3: usize,
+    c1: f64,
+    c2: f64,
 }

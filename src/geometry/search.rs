@@ -415,16 +415,15 @@ fn locus(pl: &Placement, wheel: &Profile, u: f64) -> LocusPoint {
     }
 }
 
-/// Gap along the rail's z axis at wheel coordinate u (no derivatives: the sampling pass);
-/// +∞ outside the rail.
-#[inline]
-fn gap_value(
+/// The rail-frame point (y, z) of the wheel's point at coordinate u (no derivatives: the
+/// sampling pass), or `None` outside the rail's range.
+#[inline(always)]
+fn rail_frame_point(
     pl: &Placement,
     wheel: &Profile,
-    rail: &Profile,
     rail_range: (f64, f64),
     u: f64,
-) -> f64 {
+) -> Option<(f64, f64)> {
     let e = wheel.eval(u);
     let radius = pl.r0 + e.z;
     let r = &pl.r;
@@ -439,10 +438,25 @@ fn gap_value(
     let dz = pz - pl.rail_o[1];
     let yrf = pl.rail_c * dy + pl.rail_s * dz;
     if yrf < rail_range.0 || yrf > rail_range.1 {
-        return f64::INFINITY;
+        return None;
     }
-    let zrf = -pl.rail_s * dy + pl.rail_c * dz;
-    zrf - rail.z(yrf)
+    Some((yrf, -pl.rail_s * dy + pl.rail_c * dz))
+}
+
+/// Gap along the rail's z axis at wheel coordinate u (no derivatives: the sampling pass);
+/// +∞ outside the rail.
+#[inline]
+fn gap_value(
+    pl: &Placement,
+    wheel: &Profile,
+    rail: &Profile,
+    rail_range: (f64, f64),
+    u: f64,
+) -> f64 {
+    match rail_frame_point(pl, wheel, rail_range, u) {
+        Some((yrf, zrf)) => zrf - rail.z(yrf),
+        None => f64::INFINITY,
+    }
 }
 
 /// [`gap_value`] (the same value bit for bit) with what [`refine_near`] needs to bound its change.
@@ -454,30 +468,18 @@ fn gap_sample(
     rail_range: (f64, f64),
     u: f64,
 ) -> SampleGap {
-    let e = wheel.eval(u);
-    let radius = pl.r0 + e.z;
-    let r = &pl.r;
-    let arg = (r[0][1] * e.dz / pl.rho).clamp(-1.0, 1.0);
-    let ca = (1.0 - arg * arg).sqrt();
-    let st = arg * pl.cos_beta - ca * pl.sin_beta;
-    let ct = ca * pl.cos_beta + arg * pl.sin_beta;
-    let pw = [radius * st, pl.lat + u, -radius * ct];
-    let py = pl.c[1] + r[1][0] * pw[0] + r[1][1] * pw[1] + r[1][2] * pw[2];
-    let pz = pl.c[2] + r[2][0] * pw[0] + r[2][1] * pw[1] + r[2][2] * pw[2];
-    let dy = py - pl.rail_o[0];
-    let dz = pz - pl.rail_o[1];
-    let yrf = pl.rail_c * dy + pl.rail_s * dz;
-    if yrf < rail_range.0 || yrf > rail_range.1 {
-        return SampleGap {
+    match rail_frame_point(pl, wheel, rail_range, u) {
+        Some((yrf, zrf)) => {
+            let er = rail.eval(yrf);
+            SampleGap {
+                g: zrf - er.z,
+                f: 1.0 + er.dz.abs(),
+            }
+        }
+        None => SampleGap {
             g: f64::INFINITY,
             f: 1.0,
-        };
-    }
-    let zrf = -pl.rail_s * dy + pl.rail_c * dz;
-    let er = rail.eval(yrf);
-    SampleGap {
-        g: zrf - er.z,
-        f: 1.0 + er.dz.abs(),
+        },
     }
 }
 
