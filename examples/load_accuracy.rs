@@ -17,7 +17,7 @@
 //!   loads 80 / 67 kN ± 2 %.
 //!
 //! `CASE` in the environment takes another of the FMU benchmark's load cases (default
-//! `load_rnhm_curved`). `both` prints the largest |difference| of each wheel's Fx, Fy, Fz (track frame, N) and of the
+//! `load_rnhm_curved`); `WHEEL_PROFILE` and `WHEEL_PROFILE_RIGHT` other wheel profiles. `both` prints the largest |difference| of each wheel's Fx, Fy, Fz (track frame, N) and of the
 //! miss of each wheel's vertical force against its load; `dump FILE` writes every step's forces.
 
 use fmi_host::bench_parameters;
@@ -83,7 +83,15 @@ fn main() {
     let n: u64 = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(1000);
     let what = args.get(3).map(String::as_str).unwrap_or("both");
     let case = std::env::var("CASE").unwrap_or_else(|_| "load_rnhm_curved".to_string());
-    let p = bench_parameters(&case).expect("case");
+    let mut p = bench_parameters(&case).expect("case");
+    // WHEEL_PROFILE / WHEEL_PROFILE_RIGHT in the environment: other wheel profiles (a campaign's
+    // worn wheels, by absolute path)
+    if let Ok(w) = std::env::var("WHEEL_PROFILE") {
+        p.wheel_profile = w;
+    }
+    if let Ok(w) = std::env::var("WHEEL_PROFILE_RIGHT") {
+        p.wheel_profile_right = w;
+    }
     let mut ev = Evaluator::new(&p, None).expect("model");
     let mut tight = {
         let mut q = p.clone();

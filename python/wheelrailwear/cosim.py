@@ -226,7 +226,8 @@ class RunConfig:
     refine_max: int = 64            # the finest substep is h/refine_max
     flange_substeps: int = 16       # > 1: while a wheel touches its flange, substeps h/flange_substeps
     flange_hold_steps: int = 20     # base steps the flange substeps last after the last flange contact
-    flange_angle: float = 0.15      # rad: a patch steeper than this counts as a flange contact
+    flange_angle: float = 0.5       # rad: a patch steeper than this counts as a flange contact (the
+                                    # flange wall; a worn tread's grooves reach 0.45 rad: §4.2 of docs/vehicle-run.md)
     rollback_steps: int = 10        # base steps kept (FMU states) for the rollback
 
 
@@ -510,7 +511,8 @@ class CoSimulation:
 
     def flange_contact(self, outs) -> bool:
         """True when a wheel touches its flange: a patch whose contact angle exceeds
-        cfg.flange_angle (the LMA tread's angles stay below ≈ 0.06 rad). A second patch alone does
+        cfg.flange_angle (the LMA tread's angles stay below ≈ 0.06 rad, a worn tread's grooves below
+        ≈ 0.45 rad, the flange wall is steeper than 0.6 rad). A second patch alone does
         not count: a hollow-worn tread carries two patches at tread angles (the campaign's worn
         wheels), and those need no substeps."""
         lim = self.cfg.flange_angle

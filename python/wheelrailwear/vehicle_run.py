@@ -70,6 +70,10 @@ def parse_args(argv=None):
     ap.add_argument("--stability-y0", type=float, default=0.003, help="its initial shift, m")
     ap.add_argument("--integrator", default="RK45", help="solve_ivp method or 'rk4' (default RK45)")
     ap.add_argument("--step-study", action="store_true", help="also run h/2 and h/4 and compare")
+    ap.add_argument("--flange-substeps", type=int, default=cosim.RunConfig.flange_substeps,
+                    help="substeps h/N while a wheel touches its flange (default %(default)s; 1: none)")
+    ap.add_argument("--flange-angle", type=float, default=cosim.RunConfig.flange_angle,
+                    help="rad: a patch steeper than this is a flange contact (default %(default)s)")
     ap.add_argument("--record-every", type=int, default=0,
                     help="record every n-th step (default: about 20 000 rows at most)")
     ap.add_argument("--progress", type=float, default=None,
@@ -108,7 +112,9 @@ def simulate(args, track, distance, step, ws_y0=0.0, record_every=1, progress=0.
     cfg = cosim.RunConfig(speed=args.speed / 3.6, distance=distance, step=step,
                           friction=args.friction, ws_y0=ws_y0, integrator=args.integrator,
                           record_every=record_every, progress_every=progress,
-                          omega_mode=args.omega_mode, coupling=args.coupling)
+                          omega_mode=args.omega_mode, coupling=args.coupling,
+                          flange_substeps=args.flange_substeps,
+                          flange_angle=args.flange_angle)
     pars = cosim.default_fmu_parameters(args.rigid_slip, args.contact_model, args.normal_mode,
                                         args.omega_mode)
     cosim.apply_fmu_params(pars, args.fmu_param)
