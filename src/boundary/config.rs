@@ -950,7 +950,7 @@ impl Evaluator {
         };
         let mut omega = st.omega;
         // Hertz: the load solve starts from the inputs (see above); ω's root is unique
-        let warm_load = self.params.contact_model != ContactModel::Hertz;
+        let warm_load = self.model.settings().normal_model().warm_load_start;
         if let Some(g) = guess {
             if warm_load && mode == LoadMode::RigidWheelset && g.z.is_finite() && g.roll.is_finite()
             {

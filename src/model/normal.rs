@@ -44,6 +44,12 @@ pub(crate) struct NormalModel {
     /// contact point, jumping between two nearly equal minima, makes the lateral force jump
     /// (docs/models.md).
     pub patch_frame: bool,
+    /// The prescribed-load equations have one root that moves continuously with the inputs, so a
+    /// quasi-static solve may start from the last solution (the FMU's warm start): the patches
+    /// grow continuously with the approach. Not Hertz: its single contact point jumps where the
+    /// gap is flat or a second point appears, and there the equations have two roots or none, so
+    /// a warm start would make the result depend on the path (`Evaluator::evaluate`).
+    pub warm_load_start: bool,
 }
 
 impl ContactModel {
@@ -55,18 +61,21 @@ impl ContactModel {
                 reduction_factor: false,
                 equivalent_ellipse: false,
                 patch_frame: false,
+                warm_load_start: false,
             },
             ContactModel::KP => NormalModel {
                 lateral_scan: true,
                 reduction_factor: false,
                 equivalent_ellipse: false,
                 patch_frame: true,
+                warm_load_start: true,
             },
             ContactModel::RNHM => NormalModel {
                 lateral_scan: true,
                 reduction_factor: rnhm.hertz_reduction,
                 equivalent_ellipse: rnhm.equivalent_ellipse,
                 patch_frame: rnhm.patch_angle,
+                warm_load_start: true,
             },
         }
     }
