@@ -21,11 +21,12 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use wheel_rail_wear::fmi2::description::{
-    MODEL_IDENTIFIER, docs_with_variables, documentation_html, model_description,
+    docs_with_variables, documentation_html, model_description,
 };
 use wheel_rail_wear::fmi3::description::{
     instantiation_token, model_description as model_description_fmi3,
 };
+use wheel_rail_wear::fmu::description::MODEL_IDENTIFIER;
 use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, DateTime, ZipWriter};
 

@@ -150,6 +150,7 @@ fn token_null_pointers_and_unsupported_functions() {
     let bad = CString::new("{00000000-0000-0000-0000-000000000000}").unwrap();
     let token = CString::new(instantiation_token()).unwrap();
     let fmi2_guid = CString::new(wheel_rail_wear::fmi2::description::guid()).unwrap();
+    assert_ne!(token, fmi2_guid, "the token is not the FMI 2.0 GUID");
     // SAFETY: valid strings; NULL where the standard allows it.
     unsafe {
         for t in [&bad, &fmi2_guid] {

@@ -115,7 +115,7 @@ pub enum Start {
 }
 
 /// What an unknown (an output or a calculated parameter) depends on: the ModelStructure (see
-/// [`crate::fmi2::description`]).
+/// [`crate::fmu::description`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Dependence {
     /// Not an unknown: a parameter, an input, a constant.
@@ -173,7 +173,7 @@ pub struct Var {
 }
 
 /// What a parameter acts on: which unknowns depend on it initially (the ModelStructure's
-/// InitialUnknowns, [`crate::fmi2::description::Dependencies`]).
+/// InitialUnknowns, [`crate::fmu::description::Dependencies`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Acts {
     /// The contact: every evaluated output.

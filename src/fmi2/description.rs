@@ -3,100 +3,20 @@
 //! ([`crate::boundary::variables`]) and the enumeration tables ([`crate::boundary::config`]).
 //!
 //! # GUID
-//! The GUID is a 128-bit FNV-1a hash of the description's text with the GUID left out, written as
-//! `{8-4-4-4-12}` hex digits: it changes when, and only when, the description does (a new
-//! variable, unit, start value, description text, or crate version). There is no generation
-//! time stamp in the description, so two builds of the same source give the same file. It is
-//! computed once per process ([`guid`]).
-//!
-//! # ModelStructure
-//! Each unknown has a [`Dependence`] class:
-//!
-//! * **Inputs** (the forces, moments, patch quantities, `solved.*`, `status`, the patch extents
-//!   `S.pk.yWheelMin/Max`) and **InputsAndGrid** (`S.rigidSlipLong[i]`): evaluated from the inputs
-//!   at the communication point (direct feedthrough), so at a communication point they depend on
-//!   every input. The normal problem couples everything in the quasi-static modes — the rigid
-//!   wheelset's z and roll are solved with the vertical parts of the creep forces, which depend on
-//!   the speed, ω, the velocities, the curvature, the friction and the rail velocities, and they
-//!   move every contact point; the ModelStructure must hold for every value of the (fixed)
-//!   parameter `normalMode`, so the geometric outputs too depend on all inputs. As initial
-//!   unknowns they also depend on every parameter of the contact: each parameter row of the table
-//!   says what it acts on ([`Acts`]): not `maxPenetration` (which refuses states, but does not
-//!   change an accepted one, [`Acts::Nothing`]) nor the wear parameters ([`Acts::Wear`]: at the
-//!   start the contact runs on the unworn wheels whatever they are; only a later profile update
-//!   makes it depend on them); InputsAndGrid also on the grid's placement ([`Acts::grid`]).
-//! * **Steps** (`distance`, `S.wearIncrement[i]`, `S.wearDepth[i]`, `S.wearDepthMax`,
-//!   `S.wornArea`, `S.wornMass`, `profileUpdates`): they change only in `fmi2DoStep` (model exchange: `fmi2CompletedIntegratorStep`, events), summing over
-//!   the steps already taken (the step's increment uses the inputs held over it, set before the
-//!   step); setting an input changes none of them until the next step, so they depend on no input
-//!   at a communication point, and they are zero at the start (no initial dependency).
-//! * **StepsFromGrid** (`S.wornProfileY[i]`, `S.wornProfileZ[i]`): as Steps, but starting from
-//!   the unworn grid points: initially they depend on the grid parameters.
-//! * **Grid** (`wearGrid[i]`, `wearGridRight[i]`, calculated parameters): initially on the grid
-//!   parameters; they are listed among the InitialUnknowns (as FMI 2.0 requires of calculated
-//!   parameters), not among the Outputs.
+//! The GUID is the token of the description's text with the GUID left out
+//! ([`crate::fmu::description`], "Token"): it changes when, and only when, the description does.
+//! It is computed once per process ([`guid`]). The ModelStructure lists the dependencies of
+//! [`Dependencies`] by index.
 #![deny(unsafe_code)]
 
 use std::fmt::Write;
 
 use crate::boundary::config::EnumKind;
-use crate::boundary::variables::{
-    Acts, Causality, Dependence, Start, Var, VarType, grid_point_text, variables,
+use crate::boundary::variables::{Causality, Start, Var, VarType, grid_point_text, variables};
+use crate::fmu::description::{
+    Dependencies, MODEL_IDENTIFIER, TOKEN_SLOT, esc, log_categories_and_experiment, token_of,
+    unit_definitions, value_attributes,
 };
-
-/// The FMI model identifier: the name of the shared library in `binaries/linux64/`.
-pub const MODEL_IDENTIFIER: &str = "WheelRailWear";
-
-pub use crate::fmu::log::{LOG_CALLS, LOG_CATEGORIES, LOG_ERROR, LOG_EVENTS, LOG_WARNING};
-
-/// Units: (name, [kg, m, s, rad] exponents).
-pub(crate) const UNITS: &[(&str, [i32; 4])] = &[
-    ("1", [0, 0, 0, 0]),
-    ("1/m", [0, -1, 0, 0]),
-    ("N", [1, 1, -2, 0]),
-    ("N.m", [1, 2, -2, 0]),
-    ("Pa", [1, -1, -2, 0]),
-    ("kg", [1, 0, 0, 0]),
-    ("kg/m3", [1, -3, 0, 0]),
-    ("m", [0, 1, 0, 0]),
-    ("m/s", [0, 1, -1, 0]),
-    ("m2", [0, 2, 0, 0]),
-    ("rad", [0, 0, 0, 1]),
-    ("rad/s", [0, 0, -1, 1]),
-];
-
-pub(crate) fn esc(s: &str) -> std::borrow::Cow<'_, str> {
-    quick_xml::escape::escape(s)
-}
-
-/// A Real in the shortest form that reads back to the same f64.
-pub(crate) fn real(v: f64) -> String {
-    format!("{v:?}")
-}
-
-/// 128-bit FNV-1a.
-fn fnv1a_128(bytes: &[u8]) -> u128 {
-    const OFFSET: u128 = 0x6c62272e07bb014262b821756295c58d;
-    const PRIME: u128 = 0x0000000001000000000000000000013B;
-    bytes
-        .iter()
-        .fold(OFFSET, |h, &b| (h ^ b as u128).wrapping_mul(PRIME))
-}
-
-pub(crate) fn guid_of(text: &str) -> String {
-    let h = fnv1a_128(text.as_bytes());
-    let x = format!("{h:032x}");
-    format!(
-        "{{{}-{}-{}-{}-{}}}",
-        &x[0..8],
-        &x[8..12],
-        &x[12..16],
-        &x[16..20],
-        &x[20..32]
-    )
-}
-
-pub(crate) const GUID_SLOT: &str = "@GUID@";
 
 fn variable_xml(out: &mut String, index: usize, v: &Var) {
     let _ = writeln!(out, "    <!-- {index} -->");
@@ -110,38 +30,7 @@ fn variable_xml(out: &mut String, index: usize, v: &Var) {
         v.variability.as_str()
     );
     let mut attrs = String::new();
-    match v.ty {
-        VarType::Enumeration(k) => {
-            let _ = write!(attrs, " declaredType=\"{}\"", k.describe().0);
-        }
-        _ => {
-            if let Some(u) = v.unit {
-                let _ = write!(attrs, " unit=\"{}\"", esc(u));
-            }
-        }
-    }
-    match &v.start {
-        Some(Start::Real(x)) => {
-            let _ = write!(attrs, " start=\"{}\"", real(*x));
-        }
-        Some(Start::Integer(i)) => {
-            let _ = write!(attrs, " start=\"{i}\"");
-        }
-        Some(Start::String(s)) => {
-            let _ = write!(attrs, " start=\"{}\"", esc(s));
-        }
-        None => {}
-    }
-    let bound = |x: f64| match v.ty {
-        VarType::Real => real(x),
-        _ => format!("{}", x as i64),
-    };
-    if let Some(m) = v.min {
-        let _ = write!(attrs, " min=\"{}\"", bound(m));
-    }
-    if let Some(m) = v.max {
-        let _ = write!(attrs, " max=\"{}\"", bound(m));
-    }
+    value_attributes(&mut attrs, v, true);
     let tag = match v.ty {
         VarType::Real => "Real",
         VarType::Integer => "Integer",
@@ -172,21 +61,8 @@ fn description_text(guid: &str) -> String {
         x,
         "  <CoSimulation modelIdentifier=\"{MODEL_IDENTIFIER}\" needsExecutionTool=\"false\" canHandleVariableCommunicationStepSize=\"true\" canInterpolateInputs=\"false\" maxOutputDerivativeOrder=\"0\" canRunAsynchronuously=\"false\" canBeInstantiatedOnlyOncePerProcess=\"false\" canNotUseMemoryManagementFunctions=\"true\" canGetAndSetFMUstate=\"true\" canSerializeFMUstate=\"true\" providesDirectionalDerivative=\"true\"/>"
     );
-    x.push_str("  <UnitDefinitions>\n");
-    for (name, e) in UNITS {
-        let mut b = String::new();
-        for (k, sym) in ["kg", "m", "s", "rad"].iter().enumerate() {
-            if e[k] != 0 {
-                let _ = write!(b, " {sym}=\"{}\"", e[k]);
-            }
-        }
-        let _ = writeln!(
-            x,
-            "    <Unit name=\"{}\">\n      <BaseUnit{b}/>\n    </Unit>",
-            esc(name)
-        );
-    }
-    x.push_str("  </UnitDefinitions>\n  <TypeDefinitions>\n");
+    unit_definitions(&mut x, &[]);
+    x.push_str("  <TypeDefinitions>\n");
     for k in EnumKind::ALL {
         let (name, desc, items) = k.describe();
         let _ = writeln!(
@@ -204,12 +80,8 @@ fn description_text(guid: &str) -> String {
         }
         x.push_str("      </Enumeration>\n    </SimpleType>\n");
     }
-    x.push_str("  </TypeDefinitions>\n  <LogCategories>\n");
-    for (n, d) in LOG_CATEGORIES {
-        let _ = writeln!(x, "    <Category name=\"{n}\" description=\"{}\"/>", esc(d));
-    }
-    x.push_str("  </LogCategories>\n");
-    x.push_str("  <DefaultExperiment startTime=\"0.0\" stopTime=\"1.0\" stepSize=\"0.001\"/>\n");
+    x.push_str("  </TypeDefinitions>\n");
+    log_categories_and_experiment(&mut x);
     x.push_str("  <ModelVariables>\n");
     for (i, v) in vars.iter().enumerate() {
         variable_xml(&mut x, i + 1, v);
@@ -248,67 +120,12 @@ fn description_text(guid: &str) -> String {
     x
 }
 
-/// The knowns each class of unknown depends on, as positions in the variable table (see the
-/// module docs): FMI 2.0 lists them by index, FMI 3.0 by value reference.
-pub(crate) struct Dependencies {
-    /// Every input: what the evaluated outputs depend on at a communication point.
-    pub inputs: Vec<usize>,
-    /// The inputs and the contact's parameters (initially, [`Dependence::Inputs`]).
-    pub contact: Vec<usize>,
-    /// As `contact`, and the grid's placement ([`Dependence::InputsAndGrid`]).
-    pub contact_grid: Vec<usize>,
-    /// The grid's placement ([`Dependence::Grid`], [`Dependence::StepsFromGrid`]).
-    pub grid: Vec<usize>,
-    none: Vec<usize>,
-}
-
-impl Dependencies {
-    /// The lists for the table `vars`.
-    pub fn new(vars: &[Var]) -> Dependencies {
-        let pick = |f: &dyn Fn(&Var) -> bool| -> Vec<usize> {
-            vars.iter()
-                .enumerate()
-                .filter(|(_, v)| f(v))
-                .map(|(i, _)| i)
-                .collect()
-        };
-        let input = |v: &Var| v.causality == Causality::Input;
-        let acts = |v: &Var, f: fn(Acts) -> bool| v.acts.is_some_and(f);
-        Dependencies {
-            inputs: pick(&|v| input(v)),
-            contact: pick(&|v| input(v) || acts(v, Acts::contact)),
-            contact_grid: pick(&|v| input(v) || acts(v, |a| a.contact() || a.grid())),
-            grid: pick(&|v| acts(v, Acts::grid)),
-            none: Vec::new(),
-        }
-    }
-
-    /// What output `v` depends on at a communication point.
-    pub fn at_step(&self, v: &Var) -> &[usize] {
-        if v.dependence.feedthrough() {
-            &self.inputs
-        } else {
-            &self.none
-        }
-    }
-
-    /// What unknown `v` depends on initially.
-    pub fn initially(&self, v: &Var) -> &[usize] {
-        match v.dependence {
-            Dependence::Inputs => &self.contact,
-            Dependence::InputsAndGrid => &self.contact_grid,
-            Dependence::StepsFromGrid | Dependence::Grid => &self.grid,
-            Dependence::Steps | Dependence::Known => &self.none,
-        }
-    }
-}
-
 /// The GUID of the current description. Computed once per process (hashing the ~1.4 MB text
 /// takes milliseconds, and every fmi2Instantiate needs it): a constant computed lazily, shared
 /// read-only, not mutable state.
 pub fn guid() -> String {
     static GUID: std::sync::OnceLock<String> = std::sync::OnceLock::new();
-    GUID.get_or_init(|| guid_of(&description_text(GUID_SLOT)))
+    GUID.get_or_init(|| token_of(&description_text(TOKEN_SLOT)))
         .clone()
 }
 
@@ -442,8 +259,7 @@ pub fn docs_with_variables(md: &str) -> Result<String, String> {
 /// The FMU's `documentation/index.html`: every variable with unit, default and meaning, the
 /// models and their references. `models_html` is the hand-written part (the models, frames,
 /// state machine), inserted before the variable list; `token` the FMI 3.0 instantiation token
-/// (`crate::fmi3::description::instantiation_token`: passed in, so that the FMI 2.0 description
-/// does not import the FMI 3.0 one, which builds on it).
+/// (passed in by the packer: neither adapter imports the other).
 pub fn documentation_html(models_html: &str, fmi: &str, token: &str) -> String {
     let mut h = String::new();
     let _ = write!(
@@ -484,14 +300,14 @@ pub fn documentation_html(models_html: &str, fmi: &str, token: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::boundary::variables::Acts;
 
     #[test]
     fn guid_is_stable_and_depends_on_the_text() {
         assert_eq!(guid(), guid());
-        assert_ne!(guid_of("a"), guid_of("b"));
         assert_eq!(guid().len(), 38);
         assert!(model_description().contains(&guid()));
-        assert!(!model_description().contains(GUID_SLOT));
+        assert!(!model_description().contains(TOKEN_SLOT));
     }
 
     /// The parameter groups name parameters; the ModelStructure lists every output, then every
@@ -612,19 +428,5 @@ mod tests {
                 .iter()
                 .any(|(i, _)| name(*i).starts_with("wearGrid"))
         );
-    }
-}
-
-#[cfg(test)]
-mod log_category_tests {
-    use super::*;
-
-    #[test]
-    fn the_named_indices_name_their_categories() {
-        assert_eq!(LOG_CATEGORIES[LOG_ERROR].0, "logStatusError");
-        assert_eq!(LOG_CATEGORIES[LOG_WARNING].0, "logStatusWarning");
-        assert_eq!(LOG_CATEGORIES[LOG_EVENTS].0, "logEvents");
-        assert_eq!(LOG_CATEGORIES[LOG_CALLS].0, "logCalls");
-        assert_eq!(LOG_CATEGORIES.len(), 4);
     }
 }

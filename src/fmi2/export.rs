@@ -14,10 +14,10 @@ use std::ffi::{CStr, CString, c_char, c_int};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::ptr;
 
-use super::description::LOG_ERROR;
 use super::types::*;
 use crate::fmu::fmu_state;
 use crate::fmu::instance::{Instance, Interface, LogFn, State, Status, allowed};
+use crate::fmu::log::LOG_ERROR;
 use crate::handle;
 
 /// The registry tag of FMI 2.0 instances (crate::handle).

@@ -3,10 +3,11 @@
 //! range; each wear array (201 scalars `left.wearDepth[1]` … in FMI 2.0) is one `Float64`
 //! variable `left.wearDepth` with `<Dimension start="201"/>` and the value reference of its
 //! (unused) element 0, `10000 + 10000·s + 1000·a`. The ModelStructure has the same dependencies
-//! as FMI 2.0's ([`crate::fmi2::description::Dependencies`]), by value reference.
+//! as FMI 2.0's ([`crate::fmu::description::Dependencies`]), by value reference.
 //!
-//! The instantiation token is the 128-bit FNV-1a hash of the text with the token left out, as
-//! the FMI 2.0 GUID: it changes exactly when the description does.
+//! The instantiation token is the token of the text with the token left out
+//! ([`crate::fmu::description`], "Token"), as the FMI 2.0 GUID: it changes exactly when the
+//! description does.
 #![deny(unsafe_code)]
 
 use std::fmt::Write;
@@ -15,8 +16,9 @@ use crate::boundary::config::EnumKind;
 use crate::boundary::variables::{
     Causality, Start, Var, VarType, WEAR_POINTS, grid_point_text, variables,
 };
-use crate::fmi2::description::{
-    Dependencies, GUID_SLOT, LOG_CATEGORIES, MODEL_IDENTIFIER, UNITS, esc, guid_of, real,
+use crate::fmu::description::{
+    Dependencies, MODEL_IDENTIFIER, TOKEN_SLOT, esc, log_categories_and_experiment, token_of,
+    unit_definitions, value_attributes,
 };
 use crate::fmu::instance::is_array_element;
 
@@ -95,35 +97,7 @@ fn variable_xml(out: &mut String, v: &Var, array: bool) {
         v.causality.as_str(),
         v.variability.as_str()
     );
-    match v.ty {
-        VarType::Enumeration(k) => {
-            let _ = write!(out, " declaredType=\"{}\"", k.describe().0);
-        }
-        _ => {
-            if let Some(u) = v.unit {
-                let _ = write!(out, " unit=\"{}\"", esc(u));
-            }
-        }
-    }
-    match &v.start {
-        Some(Start::Real(x)) => {
-            let _ = write!(out, " start=\"{}\"", real(*x));
-        }
-        Some(Start::Integer(i)) => {
-            let _ = write!(out, " start=\"{i}\"");
-        }
-        Some(Start::String(_)) | None => {}
-    }
-    let bound = |x: f64| match v.ty {
-        VarType::Real => real(x),
-        _ => format!("{}", x as i64),
-    };
-    if let Some(m) = v.min {
-        let _ = write!(out, " min=\"{}\"", bound(m));
-    }
-    if let Some(m) = v.max {
-        let _ = write!(out, " max=\"{}\"", bound(m));
-    }
+    value_attributes(out, v, false);
     match (&v.start, array) {
         (Some(Start::String(s)), _) => {
             let _ = writeln!(out, ">\n      <Start value=\"{}\"/>\n    </{tag}>", esc(s));
@@ -170,22 +144,9 @@ fn description_text(token: &str) -> String {
         "  <CoSimulation modelIdentifier=\"{MODEL_IDENTIFIER}\"{}/>",
         caps(CAPABILITIES)
     );
-    x.push_str("  <UnitDefinitions>\n");
     // FMI 2.0's units and the independent variable's second
-    for (name, e) in UNITS.iter().chain(&[("s", [0, 0, 1, 0])]) {
-        let mut b = String::new();
-        for (k, sym) in ["kg", "m", "s", "rad"].iter().enumerate() {
-            if e[k] != 0 {
-                let _ = write!(b, " {sym}=\"{}\"", e[k]);
-            }
-        }
-        let _ = writeln!(
-            x,
-            "    <Unit name=\"{}\">\n      <BaseUnit{b}/>\n    </Unit>",
-            esc(name)
-        );
-    }
-    x.push_str("  </UnitDefinitions>\n  <TypeDefinitions>\n");
+    unit_definitions(&mut x, &[("s", [0, 0, 1, 0])]);
+    x.push_str("  <TypeDefinitions>\n");
     for k in EnumKind::ALL {
         // no description attribute: fmpy (0.3) refuses it on type definitions; the
         // enumeration's meaning is in each variable's description and the items'
@@ -201,12 +162,8 @@ fn description_text(token: &str) -> String {
         }
         x.push_str("    </EnumerationType>\n");
     }
-    x.push_str("  </TypeDefinitions>\n  <LogCategories>\n");
-    for (n, d) in LOG_CATEGORIES {
-        let _ = writeln!(x, "    <Category name=\"{n}\" description=\"{}\"/>", esc(d));
-    }
-    x.push_str("  </LogCategories>\n");
-    x.push_str("  <DefaultExperiment startTime=\"0.0\" stopTime=\"1.0\" stepSize=\"0.001\"/>\n");
+    x.push_str("  </TypeDefinitions>\n");
+    log_categories_and_experiment(&mut x);
     x.push_str("  <ModelVariables>\n");
     let _ = writeln!(
         x,
@@ -251,7 +208,7 @@ fn description_text(token: &str) -> String {
 pub fn instantiation_token() -> String {
     static TOKEN: std::sync::OnceLock<String> = std::sync::OnceLock::new();
     TOKEN
-        .get_or_init(|| guid_of(&description_text(GUID_SLOT)))
+        .get_or_init(|| token_of(&description_text(TOKEN_SLOT)))
         .clone()
 }
 
@@ -266,13 +223,12 @@ mod tests {
     use crate::boundary::variables::{SIDES, WEAR_ARRAYS};
 
     #[test]
-    fn token_is_stable_and_not_the_fmi2_guid() {
+    fn token_is_stable() {
         let t = instantiation_token();
         assert_eq!(t, instantiation_token());
         assert_eq!(t.len(), 38);
-        assert_ne!(t, crate::fmi2::description::guid());
         let xml = model_description();
-        assert!(xml.contains(&t) && !xml.contains(GUID_SLOT));
+        assert!(xml.contains(&t) && !xml.contains(TOKEN_SLOT));
     }
 
     /// Each wear array is one variable with a fixed dimension; every other variable is the

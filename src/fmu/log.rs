@@ -30,3 +30,17 @@ pub const LOG_CATEGORIES: &[(&str, &str)] = &[
         "Every FMI function call, by name, with the state it finds (debugging an importer)",
     ),
 ];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_named_indices_name_their_categories() {
+        assert_eq!(LOG_CATEGORIES[LOG_ERROR].0, "logStatusError");
+        assert_eq!(LOG_CATEGORIES[LOG_WARNING].0, "logStatusWarning");
+        assert_eq!(LOG_CATEGORIES[LOG_EVENTS].0, "logEvents");
+        assert_eq!(LOG_CATEGORIES[LOG_CALLS].0, "logCalls");
+        assert_eq!(LOG_CATEGORIES.len(), 4);
+    }
+}
