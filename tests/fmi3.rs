@@ -384,3 +384,28 @@ fn every_fmi3_function_is_exported() {
     assert_eq!(have, want);
     assert_eq!(want.len(), 75, "FMI 3.0 has 75 functions");
 }
+
+/// A message is written in FMI 3.0's words, not translated from FMI 2.0's: a value that contains
+/// "fmi2" (a profile path, a bare file name) stays as it is.
+#[test]
+fn a_profile_path_with_fmi2_in_it_is_kept() {
+    for profile in ["/data/fmi2Wheels/fmi2Worn.txt", "fmi2Worn"] {
+        let log = Log::default();
+        let c = Fmu3::new("path", &log);
+        let p = CString::new(profile).unwrap();
+        // SAFETY: a live instance; arrays of one value.
+        unsafe {
+            assert_eq!(fmi3SetString(c.raw(), &4001, 1, &p.as_ptr(), 1), 0);
+        }
+        assert_eq!(c.initialise(), 3, "no such profile");
+        let m = messages(&log);
+        let last = m.lines().last().unwrap();
+        assert!(
+            last.contains("fmi3ExitInitializationMode: ")
+                && last.contains(&format!("\"{profile}\": {profile}: no such profile"))
+                && !last.contains("fmi3Worn")
+                && !last.contains("fmi3Wheels"),
+            "{last}"
+        );
+    }
+}

@@ -15,6 +15,7 @@ use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::ptr;
 
 use super::types::*;
+use crate::fmu::adapter::Call;
 use crate::fmu::fmu_state;
 use crate::fmu::instance::{Instance, Interface, LogFn, State, Status, allowed};
 use crate::fmu::log::LOG_ERROR;
@@ -26,7 +27,6 @@ const TAG: u64 = 0x5752_5746_4d55_3230; // "WRWFMU20"
 const STATE_KIND: fmu_state::Kind = fmu_state::Kind {
     tag: 0x5752_5753_5441_5445, // "WRWSTATE"
     label: "FMUstate",
-    size_fn: "fmi2SerializedFMUstateSize",
 };
 
 pub use crate::handle::panic_text;
@@ -65,7 +65,7 @@ unsafe fn call(
 
 pub(crate) use crate::handle::{slice, slice_mut, text};
 
-pub(crate) fn null_arg(inst: &Instance, func: &str, what: &str) -> Status {
+pub(crate) fn null_arg(inst: &Instance, func: &'static str, what: &str) -> Status {
     inst.null_arg(func, what)
 }
 
@@ -170,8 +170,8 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 }
             },
         };
-        match Instance::with_api(
-            &super::ADAPTER,
+        match Instance::new(
+            &super::adapter::ADAPTER,
             interface,
             &shown,
             &guid,
@@ -363,6 +363,20 @@ accessor!(
     fmi2SetInteger, *const Integer, slice, set_integer
 );
 
+/// A Boolean getter or setter: this FMU has no Boolean variable (nvr = 0 succeeds).
+fn no_booleans(inst: &Instance, func: &'static str, states: u8, vrs: &[u32]) -> Status {
+    if !inst.allowed(func, states) {
+        return Status::Error;
+    }
+    match vrs.first() {
+        Some(vr) => inst.error(
+            func,
+            &format!("value reference {vr} is not a Boolean variable: this FMU has none"),
+        ),
+        None => Status::Ok,
+    }
+}
+
 /// Read Boolean variables: this FMU has none (nvr = 0 succeeds).
 ///
 /// # Safety
@@ -378,7 +392,7 @@ pub unsafe extern "C" fn fmi2GetBoolean(
     // SAFETY: the caller's contract.
     unsafe {
         call(c, F, |inst| match slice(vr, nvr) {
-            Some(vrs) => inst.get_boolean(vrs),
+            Some(vrs) => no_booleans(inst, F, allowed::GET, vrs),
             None => null_arg(inst, F, "vr"),
         })
     }
@@ -399,7 +413,7 @@ pub unsafe extern "C" fn fmi2SetBoolean(
     // SAFETY: the caller's contract.
     unsafe {
         call(c, F, |inst| match slice(vr, nvr) {
-            Some(vrs) => inst.set_boolean(vrs),
+            Some(vrs) => no_booleans(inst, F, allowed::SET, vrs),
             None => null_arg(inst, F, "vr"),
         })
     }
@@ -444,7 +458,11 @@ pub unsafe extern "C" fn fmi2SetString(
 pub unsafe extern "C" fn fmi2GetFMUstate(c: Component, state: *mut FmuState) -> FmiStatus {
     const F: &str = "fmi2GetFMUstate";
     // SAFETY: the caller's contract.
-    unsafe { call(c, F, |inst| fmu_state::get(&STATE_KIND, inst, F, state)) }
+    unsafe {
+        call(c, F, |inst| {
+            fmu_state::get(&STATE_KIND, inst, Call::GetFMUState, state)
+        })
+    }
 }
 
 /// Restore a saved state.
@@ -455,7 +473,11 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: Component, state: *mut FmuState) -> 
 pub unsafe extern "C" fn fmi2SetFMUstate(c: Component, state: FmuState) -> FmiStatus {
     const F: &str = "fmi2SetFMUstate";
     // SAFETY: the caller's contract.
-    unsafe { call(c, F, |inst| fmu_state::set(&STATE_KIND, inst, F, state)) }
+    unsafe {
+        call(c, F, |inst| {
+            fmu_state::set(&STATE_KIND, inst, Call::SetFMUState, state)
+        })
+    }
 }
 
 /// Free a saved state and set `*state` to NULL (a NULL `*state` is ignored).
@@ -466,7 +488,11 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: Component, state: FmuState) -> FmiSt
 pub unsafe extern "C" fn fmi2FreeFMUstate(c: Component, state: *mut FmuState) -> FmiStatus {
     const F: &str = "fmi2FreeFMUstate";
     // SAFETY: the caller's contract.
-    unsafe { call(c, F, |inst| fmu_state::free(&STATE_KIND, inst, F, state)) }
+    unsafe {
+        call(c, F, |inst| {
+            fmu_state::free(&STATE_KIND, inst, Call::FreeFMUState, state)
+        })
+    }
 }
 
 /// The size in bytes of a state's serialisation.
@@ -483,7 +509,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     // SAFETY: the caller's contract.
     unsafe {
         call(c, F, |inst| {
-            fmu_state::serialized_size(&STATE_KIND, inst, F, state, size)
+            fmu_state::serialized_size(&STATE_KIND, inst, Call::SerializedFMUStateSize, state, size)
         })
     }
 }
@@ -503,7 +529,14 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     // SAFETY: the caller's contract.
     unsafe {
         call(c, F, |inst| {
-            fmu_state::serialize(&STATE_KIND, inst, F, state, bytes as *mut u8, size)
+            fmu_state::serialize(
+                &STATE_KIND,
+                inst,
+                Call::SerializeFMUState,
+                state,
+                bytes as *mut u8,
+                size,
+            )
         })
     }
 }
@@ -524,7 +557,14 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     // SAFETY: the caller's contract.
     unsafe {
         call(c, F, |inst| {
-            fmu_state::deserialize(&STATE_KIND, inst, F, bytes as *const u8, size, state)
+            fmu_state::deserialize(
+                &STATE_KIND,
+                inst,
+                Call::DeserializeFMUState,
+                bytes as *const u8,
+                size,
+                state,
+            )
         })
     }
 }
@@ -561,7 +601,7 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
             let Some(du) = slice_mut(dv_unknown, n_unknown) else {
                 return null_arg(inst, F, "dvUnknown");
             };
-            inst.directional_derivative(F, u, k, dk, du)
+            inst.directional_derivative(u, k, dk, du)
         })
     }
 }
@@ -783,7 +823,7 @@ pub unsafe extern "C" fn fmi2CancelStep(c: Component) -> FmiStatus {
                 F,
                 &format!(
                     "no step is in progress (steps are synchronous); state {}",
-                    inst.state().name()
+                    inst.state_name()
                 ),
             )
         })

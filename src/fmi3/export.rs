@@ -24,6 +24,7 @@ use std::path::PathBuf;
 use std::ptr;
 
 use super::types::*;
+use crate::fmu::adapter::Call;
 use crate::fmu::fmu_state;
 use crate::fmu::instance::{Fmi3Type, Instance, Interface, LogFn, Status, allowed};
 use crate::handle;
@@ -35,7 +36,6 @@ const TAG: u64 = 0x5752_5746_4d55_3330; // "WRWFMU30"
 const STATE_KIND: fmu_state::Kind = fmu_state::Kind {
     tag: 0x5752_5753_5441_5433, // "WRWSTAT3"
     label: "FMUState",
-    size_fn: "fmi3SerializedFMUStateSize",
 };
 
 /// Run `f` on the instance behind `c` (looked up among the live instances, held by this call
@@ -70,7 +70,7 @@ unsafe fn call(
     )
 }
 
-fn null_arg(inst: &Instance, func: &str, what: &str) -> Status {
+fn null_arg(inst: &Instance, func: &'static str, what: &str) -> Status {
     inst.null_arg(func, what)
 }
 
@@ -201,8 +201,8 @@ unsafe fn instantiate(
         let resources = unsafe { text(resource_path) }
             .filter(|p| !p.is_empty())
             .map(PathBuf::from);
-        match Instance::with_api(
-            &super::words::ADAPTER,
+        match Instance::new(
+            &super::adapter::ADAPTER,
             interface,
             &shown,
             &token,
@@ -572,7 +572,7 @@ macro_rules! no_variables {
 /// `vr` is NULL or holds `nvr` elements.
 unsafe fn none_of_type(
     inst: &Instance,
-    func: &str,
+    func: &'static str,
     vr: *const ValueReference3,
     nvr: usize,
     n_values: usize,
@@ -823,7 +823,11 @@ pub unsafe extern "C" fn fmi3GetVariableDependencies(
 pub unsafe extern "C" fn fmi3GetFMUState(c: Instance3, state: *mut FmuState3) -> Status3 {
     const F: &str = "fmi3GetFMUState";
     // SAFETY: the caller's contract.
-    unsafe { call(c, F, |inst| fmu_state::get(&STATE_KIND, inst, F, state)) }
+    unsafe {
+        call(c, F, |inst| {
+            fmu_state::get(&STATE_KIND, inst, Call::GetFMUState, state)
+        })
+    }
 }
 
 /// Restore a saved state.
@@ -834,7 +838,11 @@ pub unsafe extern "C" fn fmi3GetFMUState(c: Instance3, state: *mut FmuState3) ->
 pub unsafe extern "C" fn fmi3SetFMUState(c: Instance3, state: FmuState3) -> Status3 {
     const F: &str = "fmi3SetFMUState";
     // SAFETY: the caller's contract.
-    unsafe { call(c, F, |inst| fmu_state::set(&STATE_KIND, inst, F, state)) }
+    unsafe {
+        call(c, F, |inst| {
+            fmu_state::set(&STATE_KIND, inst, Call::SetFMUState, state)
+        })
+    }
 }
 
 /// Free a saved state and set `*state` to NULL (a NULL `*state` is ignored).
@@ -845,7 +853,11 @@ pub unsafe extern "C" fn fmi3SetFMUState(c: Instance3, state: FmuState3) -> Stat
 pub unsafe extern "C" fn fmi3FreeFMUState(c: Instance3, state: *mut FmuState3) -> Status3 {
     const F: &str = "fmi3FreeFMUState";
     // SAFETY: the caller's contract.
-    unsafe { call(c, F, |inst| fmu_state::free(&STATE_KIND, inst, F, state)) }
+    unsafe {
+        call(c, F, |inst| {
+            fmu_state::free(&STATE_KIND, inst, Call::FreeFMUState, state)
+        })
+    }
 }
 
 /// The size in bytes of a state's serialisation.
@@ -862,7 +874,7 @@ pub unsafe extern "C" fn fmi3SerializedFMUStateSize(
     // SAFETY: the caller's contract.
     unsafe {
         call(c, F, |inst| {
-            fmu_state::serialized_size(&STATE_KIND, inst, F, state, size)
+            fmu_state::serialized_size(&STATE_KIND, inst, Call::SerializedFMUStateSize, state, size)
         })
     }
 }
@@ -882,7 +894,14 @@ pub unsafe extern "C" fn fmi3SerializeFMUState(
     // SAFETY: the caller's contract.
     unsafe {
         call(c, F, |inst| {
-            fmu_state::serialize(&STATE_KIND, inst, F, state, bytes, size)
+            fmu_state::serialize(
+                &STATE_KIND,
+                inst,
+                Call::SerializeFMUState,
+                state,
+                bytes,
+                size,
+            )
         })
     }
 }
@@ -903,7 +922,14 @@ pub unsafe extern "C" fn fmi3DeserializeFMUState(
     // SAFETY: the caller's contract.
     unsafe {
         call(c, F, |inst| {
-            fmu_state::deserialize(&STATE_KIND, inst, F, bytes, size, state)
+            fmu_state::deserialize(
+                &STATE_KIND,
+                inst,
+                Call::DeserializeFMUState,
+                bytes,
+                size,
+                state,
+            )
         })
     }
 }
@@ -952,7 +978,7 @@ pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
             let Some(out) = slice_mut(sensitivity, n_sensitivity) else {
                 return null_arg(inst, F, "sensitivity");
             };
-            inst.directional_derivative(F, u, k, sd, out)
+            inst.directional_derivative(u, k, sd, out)
         })
     }
 }

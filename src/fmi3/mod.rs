@@ -6,13 +6,14 @@
 //!
 //! | module | holds |
 //! |---|---|
+//! | [`adapter`] | what its instances get: the token, the `fmi3*` names of the instance's operations, the names of the states |
 //! | [`description`] | the FMI 3.0 `modelDescription.xml` and its instantiation token |
 //! | [`types`] | the FMI 3.0 C types, declared from the standard's signatures |
 //! | [`export`] | every FMI 3.0 function (`fmi3*`); the unsupported ones log and return fmi3Error |
 //! | [`host`] | a minimal Rust host of those functions (tests) |
 //!
 //! User documentation: `docs/fmu.md` (section FMI 3.0).
+pub mod adapter;
 pub mod description;
 pub mod export;
 pub mod types;
-pub mod words;

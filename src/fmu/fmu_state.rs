@@ -6,19 +6,18 @@
 use std::ffi::c_void;
 use std::ptr;
 
+use crate::fmu::adapter::Call;
 use crate::fmu::instance::{Instance, Snapshot, Status, allowed};
 use crate::handle::{self, Guard, Refused};
 use crate::handle::{slice, slice_mut};
 
-/// What distinguishes the two standards' states: the registry tag of their handles and the words
-/// of the messages.
+/// What distinguishes the two standards' states: the registry tag of their handles and the word
+/// of the messages (the functions are named by the instance's adapter).
 pub(crate) struct Kind {
     /// The registry tag of this kind's states (a state of the other standard is refused).
     pub tag: u64,
     /// The argument's name in messages (`FMUstate`, `FMUState`).
     pub label: &'static str,
-    /// The size function named when a buffer is too small.
-    pub size_fn: &'static str,
 }
 
 /// The saved state behind `s`, held by this call.
@@ -30,7 +29,7 @@ fn new_box(k: &Kind, snap: Snapshot) -> *mut c_void {
     handle::new(k.tag, snap)
 }
 
-fn not_ours(k: &Kind, inst: &Instance, func: &str, why: Refused) -> Status {
+fn not_ours(k: &Kind, inst: &Instance, func: Call, why: Refused) -> Status {
     inst.error(
         func,
         &format!(
@@ -48,7 +47,7 @@ fn not_ours(k: &Kind, inst: &Instance, func: &str, why: Refused) -> Status {
 pub(crate) unsafe fn get(
     k: &Kind,
     inst: &mut Instance,
-    func: &str,
+    func: Call,
     state: *mut *mut c_void,
 ) -> Status {
     if state.is_null() {
@@ -75,7 +74,7 @@ pub(crate) unsafe fn get(
 ///
 /// # Safety
 /// `state` is NULL or a state from this library.
-pub(crate) unsafe fn set(k: &Kind, inst: &mut Instance, func: &str, state: *mut c_void) -> Status {
+pub(crate) unsafe fn set(k: &Kind, inst: &mut Instance, func: Call, state: *mut c_void) -> Status {
     match state_box(k, state) {
         Ok(b) => inst.set_state(&b),
         Err(why) => not_ours(k, inst, func, why),
@@ -89,7 +88,7 @@ pub(crate) unsafe fn set(k: &Kind, inst: &mut Instance, func: &str, state: *mut 
 pub(crate) unsafe fn free(
     k: &Kind,
     inst: &mut Instance,
-    func: &str,
+    func: Call,
     state: *mut *mut c_void,
 ) -> Status {
     if state.is_null() {
@@ -118,7 +117,7 @@ pub(crate) unsafe fn free(
 pub(crate) unsafe fn serialized_size(
     k: &Kind,
     inst: &mut Instance,
-    func: &str,
+    func: Call,
     state: *mut c_void,
     size: *mut usize,
 ) -> Status {
@@ -142,7 +141,7 @@ pub(crate) unsafe fn serialized_size(
 pub(crate) unsafe fn serialize(
     k: &Kind,
     inst: &mut Instance,
-    func: &str,
+    func: Call,
     state: *mut c_void,
     bytes: *mut u8,
     size: usize,
@@ -158,7 +157,7 @@ pub(crate) unsafe fn serialize(
             &format!(
                 "size = {size} bytes is too small: the state needs {} ({})",
                 data.len(),
-                k.size_fn
+                inst.name(Call::SerializedFMUStateSize)
             ),
         );
     }
@@ -178,7 +177,7 @@ pub(crate) unsafe fn serialize(
 pub(crate) unsafe fn deserialize(
     k: &Kind,
     inst: &mut Instance,
-    func: &str,
+    func: Call,
     bytes: *const u8,
     size: usize,
     state: *mut *mut c_void,

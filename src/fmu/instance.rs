@@ -29,6 +29,7 @@
 use std::ffi::{CStr, CString, c_char};
 use std::path::PathBuf;
 
+use super::adapter::{Adapter, Call, Func};
 use super::log::{LOG_CALLS, LOG_CATEGORIES, LOG_ERROR, LOG_EVENTS, LOG_WARNING};
 use crate::boundary::config::{Evaluator, Guess, Parameters, STATUS_MORE_PATCHES};
 use crate::boundary::si::{WrwResult, WrwState, WrwWheel};
@@ -94,18 +95,16 @@ pub enum Interface {
 }
 
 impl State {
-    /// The name used in log messages.
-    pub fn name(self) -> &'static str {
-        match self {
-            State::Instantiated => "Instantiated",
-            State::InitializationMode => "InitializationMode",
-            State::StepComplete => "StepComplete",
-            State::Terminated => "Terminated",
-            State::Error => "Error",
-            State::EventMode => "EventMode",
-            State::ContinuousTimeMode => "ContinuousTimeMode",
-        }
-    }
+    /// Every state.
+    pub const ALL: [State; 7] = [
+        State::Instantiated,
+        State::InitializationMode,
+        State::StepComplete,
+        State::Terminated,
+        State::Error,
+        State::EventMode,
+        State::ContinuousTimeMode,
+    ];
     fn bit(self) -> u8 {
         match self {
             State::Instantiated => 1,
@@ -145,59 +144,8 @@ pub mod allowed {
     pub const RUNNING: u8 = STEP | EVENT | CONT;
 }
 
-fn state_names(mask: u8) -> String {
-    let all = [
-        crate::fmu::instance::State::Instantiated,
-        State::InitializationMode,
-        State::StepComplete,
-        State::Terminated,
-        State::Error,
-        State::EventMode,
-        State::ContinuousTimeMode,
-    ];
-    let v: Vec<&str> = all
-        .iter()
-        .filter(|s| mask & s.bit() != 0)
-        .map(|s| s.name())
-        .collect();
-    v.join(", ")
-}
-
 /// The logger: (status, category, message).
 pub type LogFn = Box<dyn Fn(Status, &str, &str)>;
-
-/// Which FMI version's functions drive the instance: the same instance serves both, and its
-/// messages name the functions and states of the version the importer calls.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Api {
-    /// FMI 2.0 (`fmi2*`, the GUID of the FMI 2.0 model description).
-    Fmi2,
-    /// FMI 3.0 (`fmi3*`, the instantiation token of the FMI 3.0 model description).
-    Fmi3,
-}
-
-/// What a standard's adapter gives its instances: which standard it is, the token its model
-/// description carries, and its words. The instance writes its messages in FMI 2.0's words;
-/// `words` puts them in the adapter's ([`crate::fmi2::ADAPTER`], [`crate::fmi3::words::ADAPTER`]).
-pub struct Adapter {
-    /// The standard.
-    pub api: Api,
-    /// The GUID (FMI 2.0) or instantiation token (FMI 3.0) of the adapter's model description.
-    pub token: fn() -> String,
-    /// What the token is called in messages ("GUID", "instantiation token").
-    pub token_name: &'static str,
-    /// The instantiation functions named in messages: co-simulation, model exchange.
-    pub instantiate: [&'static str; 2],
-    /// A message of the instance in the adapter's words.
-    pub words: fn(&str) -> String,
-}
-
-impl Adapter {
-    /// The instantiation function of `interface`.
-    pub fn instantiate(&self, interface: Interface) -> &'static str {
-        self.instantiate[(interface == Interface::ModelExchange) as usize]
-    }
-}
 
 /// Wheel profile coordinate (m) within which a patch is taken to be the one of the last
 /// evaluation; the nearest is matched first.
@@ -459,7 +407,7 @@ pub type InstantiateError = String;
 impl Instance {
     /// An instance for the adapter's standard: `token` must be its GUID or instantiation token;
     /// `resources` is the resource folder (none: profile files only by absolute path).
-    pub fn with_api(
+    pub fn new(
         adapter: &'static Adapter,
         interface: Interface,
         name: &str,
@@ -472,7 +420,7 @@ impl Instance {
         if token != own {
             let msg = format!(
                 "{}: the {} {token:?} is not this FMU's {own}: the model description and the binary do not belong together",
-                adapter.instantiate(interface),
+                (adapter.name)(Call::Instantiate(interface)),
                 adapter.token_name
             );
             return Err((logger, msg));
@@ -540,7 +488,7 @@ impl Instance {
             if !r.is_dir() {
                 let msg = format!(
                     "{}: the resource folder {} does not exist: profile files named in parameters cannot be found there",
-                    inst.instantiate_name(),
+                    inst.name(Call::Instantiate(interface)),
                     r.display()
                 );
                 inst.log(Status::Warning, LOG_WARNING, &msg);
@@ -550,8 +498,28 @@ impl Instance {
     }
 
     /// The instance name.
-    pub fn name(&self) -> &str {
+    pub fn instance_name(&self) -> &str {
         &self.name
+    }
+
+    /// The name of function `f` in the adapter's standard.
+    pub fn name(&self, f: impl Func) -> &'static str {
+        f.name(self.adapter)
+    }
+
+    /// The name of the current state in the adapter's standard.
+    pub fn state_name(&self) -> &'static str {
+        (self.adapter.state_name)(self.v.state)
+    }
+
+    /// The names of the states in `mask`, in the adapter's standard.
+    fn state_names(&self, mask: u8) -> String {
+        let v: Vec<&str> = State::ALL
+            .iter()
+            .filter(|s| mask & s.bit() != 0)
+            .map(|&s| (self.adapter.state_name)(s))
+            .collect();
+        v.join(", ")
     }
 
     /// The state.
@@ -591,34 +559,25 @@ impl Instance {
         self.v.wear.clear();
     }
 
-    /// Log through the importer's logger; category index into [`LOG_CATEGORIES`]. The message,
-    /// written in FMI 2.0's words, goes out in the adapter's (`Adapter::words`).
+    /// Log through the importer's logger; category index into [`LOG_CATEGORIES`].
     pub fn log(&self, status: Status, category: usize, msg: &str) {
         if self.log_on[category] {
-            match self.adapter.api {
-                Api::Fmi2 => (self.logger)(status, LOG_CATEGORIES[category].0, msg),
-                Api::Fmi3 => (self.logger)(
-                    status,
-                    LOG_CATEGORIES[category].0,
-                    &(self.adapter.words)(msg),
-                ),
-            }
+            (self.logger)(status, LOG_CATEGORIES[category].0, msg);
         }
     }
 
-    /// The FMI version whose functions drive the instance.
-    pub fn api(&self) -> Api {
-        self.adapter.api
+    /// Log that argument `what` of `f` is a NULL pointer; `Error`.
+    pub fn null_arg(&self, f: impl Func, what: &str) -> Status {
+        self.error(f, &format!("argument {what} is a NULL pointer"))
     }
 
-    /// Log that argument `what` of `func` is a NULL pointer; fmi2Error.
-    pub fn null_arg(&self, func: &str, what: &str) -> Status {
-        self.error(func, &format!("argument {what} is a NULL pointer"))
-    }
-
-    /// Log an error of `func` (always reported).
-    pub fn error(&self, func: &str, msg: &str) -> Status {
-        self.log(Status::Error, LOG_ERROR, &format!("{func}: {msg}"));
+    /// Log an error of `f`, prefixed with its name (always reported); `Error`.
+    pub fn error(&self, f: impl Func, msg: &str) -> Status {
+        self.log(
+            Status::Error,
+            LOG_ERROR,
+            &format!("{}: {msg}", self.name(f)),
+        );
         Status::Error
     }
 
@@ -632,39 +591,43 @@ impl Instance {
         self.log(
             Status::Ok,
             LOG_CALLS,
-            &format!("{func} (state {})", self.v.state.name()),
+            &format!("{func} (state {})", self.state_name()),
         );
     }
 
-    /// Check that `func` may be called now; logs and returns `false` if not.
-    pub fn allowed(&self, func: &str, mask: u8) -> bool {
+    /// Check that `f` may be called now; logs and returns `false` if not.
+    pub fn allowed(&self, f: impl Func, mask: u8) -> bool {
         if mask & self.v.state.bit() != 0 {
             return true;
         }
         self.error(
-            func,
+            f,
             &format!(
                 "not allowed in state {} (allowed in: {})",
-                self.v.state.name(),
-                state_names(mask)
+                self.state_name(),
+                self.state_names(mask)
             ),
         );
         false
     }
 
     /// After a panic inside a call: log it and go to the Error state.
-    pub fn on_panic(&mut self, func: &str, what: &str) {
+    pub fn on_panic(&mut self, func: &'static str, what: &str) {
         self.v.state = State::Error;
         self.quiet = false;
         self.error(
             func,
-            &format!("internal error (a Rust panic, caught at the FMI boundary): {what}; the instance is now in state Error (fmi2Reset recovers)"),
+            &format!(
+                "internal error (a Rust panic, caught at the FMI boundary): {what}; the instance is now in state {} ({} recovers)",
+                self.state_name(),
+                self.name(Call::Reset)
+            ),
         );
     }
 
     /// fmi2SetDebugLogging.
     pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Status {
-        const F: &str = "fmi2SetDebugLogging";
+        const F: Call = Call::SetDebugLogging;
         if !self.allowed(F, allowed::ANY) {
             return Status::Error;
         }
@@ -699,7 +662,7 @@ impl Instance {
 
     /// fmi2SetupExperiment.
     pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Status {
-        const F: &str = "fmi2SetupExperiment";
+        const F: Call = Call::SetupExperiment;
         if !self.allowed(F, allowed::INSTANTIATED) {
             return Status::Error;
         }
@@ -721,7 +684,7 @@ impl Instance {
 
     /// fmi2EnterInitializationMode.
     pub fn enter_initialization_mode(&mut self) -> Status {
-        if !self.allowed("fmi2EnterInitializationMode", allowed::INSTANTIATED) {
+        if !self.allowed(Call::EnterInitializationMode, allowed::INSTANTIATED) {
             return Status::Error;
         }
         self.v.state = State::InitializationMode;
@@ -732,7 +695,7 @@ impl Instance {
     /// fmi2ExitInitializationMode: build the model from the parameters and evaluate the outputs at
     /// the start time.
     pub fn exit_initialization_mode(&mut self) -> Status {
-        const F: &str = "fmi2ExitInitializationMode";
+        const F: Call = Call::ExitInitializationMode;
         if !self.allowed(F, allowed::INIT) {
             return Status::Error;
         }
@@ -754,7 +717,7 @@ impl Instance {
 
     /// fmi2Terminate.
     pub fn terminate(&mut self) -> Status {
-        const F: &str = "fmi2Terminate";
+        const F: Call = Call::Terminate;
         if !self.allowed(F, allowed::RUNNING) {
             return Status::Error;
         }
@@ -771,7 +734,7 @@ impl Instance {
     /// fmi2Reset: back to Instantiated with the start values (the model is kept if the
     /// parameters come back the same).
     pub fn reset(&mut self) -> Status {
-        if !self.allowed("fmi2Reset", allowed::ANY) {
+        if !self.allowed(Call::Reset, allowed::ANY) {
             return Status::Error;
         }
         self.set_start_values();
@@ -816,7 +779,7 @@ impl Instance {
     }
 
     /// The model for the current parameters, on the wheels the wear state's profile updates made.
-    fn ensure_model(&mut self, func: &str) -> Result<(), Status> {
+    fn ensure_model(&mut self, func: Call) -> Result<(), Status> {
         if self.params_dirty || self.evaluator.is_none() {
             self.build_model(func)?;
         }
@@ -826,7 +789,7 @@ impl Instance {
         Ok(())
     }
 
-    fn build_model(&mut self, func: &str) -> Result<(), Status> {
+    fn build_model(&mut self, func: Call) -> Result<(), Status> {
         let p = match self.parameters() {
             Ok(p) => p,
             Err(e) => {
@@ -862,7 +825,7 @@ impl Instance {
 
     /// Put the model on the wheels of the wear state: the unworn ones before the first profile
     /// update, else those worn by the depth at the last update (as that update made them).
-    fn set_wheels_from_state(&mut self, func: &str) -> Result<(), Status> {
+    fn set_wheels_from_state(&mut self, func: Call) -> Result<(), Status> {
         let w = &self.v.wear;
         let r = match (self.evaluator.as_mut(), self.wear_geo.as_mut()) {
             (Some(ev), _) if w.updates == 0 && !ev.is_worn() => Ok(()),
@@ -998,7 +961,7 @@ impl Instance {
 
     /// The profile update after a step: the worn wheels from the unworn ones and the total depth,
     /// the model rebuilt on them; the next evaluation runs on them. Allocates.
-    fn profile_update(&mut self, func: &str) -> Result<(), Status> {
+    fn profile_update(&mut self, func: Call) -> Result<(), Status> {
         let w = &self.v.wear;
         let k = w.updates + 1;
         let label = update_label(k, w.rolled);
@@ -1055,7 +1018,7 @@ impl Instance {
     /// time, with how far the loads were missed), else `Ok`. A warm-started solve (from the previous
     /// step's solution) that does not converge is repeated from the inputs' pose, so that the
     /// result does not depend on where the previous step was (the sweep direction).
-    fn evaluate(&mut self, func: &str) -> Result<Status, Status> {
+    fn evaluate(&mut self, func: Call) -> Result<Status, Status> {
         self.ensure_model(func)?;
         let st = self.input_state();
         let Some(ev) = self.evaluator.as_mut() else {
@@ -1099,7 +1062,7 @@ impl Instance {
     /// Every Real output within its documented range (the model description's min/max): one
     /// outside it (or NaN) means the state lies beyond the model's validity, and it is refused
     /// (state Error) rather than reported. Allocates nothing unless it fails.
-    fn check_output_ranges(&mut self, func: &str) -> Result<(), Status> {
+    fn check_output_ranges(&mut self, func: Call) -> Result<(), Status> {
         // a branch-free pass over each run (vectorised); the value at fault is looked for only
         // when a run fails (NaN fails both comparisons)
         let reals = &self.v.reals;
@@ -1187,7 +1150,7 @@ impl Instance {
         }
     }
 
-    fn var_for(&self, func: &str, vr: u32, want: &str) -> Result<&Var, Status> {
+    fn var_for(&self, func: Call, vr: u32, want: &str) -> Result<&Var, Status> {
         let ix = match want {
             "Real" => (vr < REAL_VR_END).then(|| self.index.real[vr as usize]),
             "Integer" => (INT_VR.0..INT_VR.1)
@@ -1207,7 +1170,7 @@ impl Instance {
         }
     }
 
-    fn check_settable(&self, func: &str, v: &Var) -> Result<(), Status> {
+    fn check_settable(&self, func: Call, v: &Var) -> Result<(), Status> {
         let ok = match v.causality {
             Causality::Input => true,
             Causality::Parameter => match self.v.state {
@@ -1223,16 +1186,17 @@ impl Instance {
         }
         let why = match v.causality {
             Causality::Parameter if v.variability != Variability::Fixed => {
-                "a tunable parameter is set in event mode (model exchange), not in continuous-time mode"
+                "a tunable parameter is set in event mode (model exchange), not in continuous-time mode".to_string()
             }
-            Causality::Parameter => {
-                "it is a fixed parameter, which can be set only before fmi2ExitInitializationMode"
-            }
-            Causality::Output => "it is an output",
+            Causality::Parameter => format!(
+                "it is a fixed parameter, which can be set only before {}",
+                self.name(Call::ExitInitializationMode)
+            ),
+            Causality::Output => "it is an output".to_string(),
             Causality::CalculatedParameter => {
-                "it is a calculated parameter, computed from the parameters"
+                "it is a calculated parameter, computed from the parameters".to_string()
             }
-            _ => "it is a constant",
+            _ => "it is a constant".to_string(),
         };
         Err(self.error(
             func,
@@ -1240,7 +1204,7 @@ impl Instance {
                 "variable {} (value reference {}) cannot be set in state {}: {why}",
                 v.name,
                 v.vr,
-                self.v.state.name()
+                self.state_name()
             ),
         ))
     }
@@ -1275,7 +1239,7 @@ impl Instance {
     /// any requested variable is an output.
     fn refresh(
         &mut self,
-        func: &str,
+        func: Call,
         wants_output: bool,
         wants_calculated: bool,
     ) -> Result<Status, Status> {
@@ -1307,7 +1271,7 @@ impl Instance {
 
     /// Before a getter of `ty`: the state allows it, every value reference is one of `ty`, and
     /// the outputs are up to date if any is requested.
-    fn prepare_get(&mut self, func: &str, vrs: &[u32], ty: &str) -> Result<Status, Status> {
+    fn prepare_get(&mut self, func: Call, vrs: &[u32], ty: &str) -> Result<Status, Status> {
         if !self.allowed(func, allowed::GET) {
             return Err(Status::Error);
         }
@@ -1322,7 +1286,7 @@ impl Instance {
 
     /// fmi2GetReal.
     pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Status {
-        let status = match self.prepare_get("fmi2GetReal", vrs, "Real") {
+        let status = match self.prepare_get(Call::GetFloat64, vrs, "Real") {
             Ok(s) => s,
             Err(s) => return s,
         };
@@ -1334,7 +1298,7 @@ impl Instance {
 
     /// fmi2GetInteger (Integers and Enumerations).
     pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Status {
-        let status = match self.prepare_get("fmi2GetInteger", vrs, "Integer") {
+        let status = match self.prepare_get(Call::GetInt32, vrs, "Integer") {
             Ok(s) => s,
             Err(s) => return s,
         };
@@ -1344,24 +1308,9 @@ impl Instance {
         status
     }
 
-    /// fmi2GetBoolean: this FMU has no Boolean variable.
-    pub fn get_boolean(&mut self, vrs: &[u32]) -> Status {
-        const F: &str = "fmi2GetBoolean";
-        if !self.allowed(F, allowed::GET) {
-            return Status::Error;
-        }
-        match vrs.first() {
-            Some(vr) => self.error(
-                F,
-                &format!("value reference {vr} is not a Boolean variable: this FMU has none"),
-            ),
-            None => Status::Ok,
-        }
-    }
-
     /// fmi2GetString: pointers valid until the value is set again or the instance is freed.
     pub fn get_string(&mut self, vrs: &[u32], out: &mut [*const c_char]) -> Status {
-        const F: &str = "fmi2GetString";
+        const F: Call = Call::GetString;
         if !self.allowed(F, allowed::GET) {
             return Status::Error;
         }
@@ -1378,7 +1327,7 @@ impl Instance {
 
     /// fmi2SetReal.
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Status {
-        const F: &str = "fmi2SetReal";
+        const F: Call = Call::SetFloat64;
         if !self.allowed(F, allowed::SET) {
             return Status::Error;
         }
@@ -1404,7 +1353,7 @@ impl Instance {
 
     /// fmi2SetInteger (Integers and Enumerations; an Enumeration value is checked here).
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Status {
-        const F: &str = "fmi2SetInteger";
+        const F: Call = Call::SetInt32;
         if !self.allowed(F, allowed::SET) {
             return Status::Error;
         }
@@ -1446,24 +1395,9 @@ impl Instance {
         Status::Ok
     }
 
-    /// fmi2SetBoolean: this FMU has no Boolean variable.
-    pub fn set_boolean(&mut self, vrs: &[u32]) -> Status {
-        const F: &str = "fmi2SetBoolean";
-        if !self.allowed(F, allowed::SET) {
-            return Status::Error;
-        }
-        match vrs.first() {
-            Some(vr) => self.error(
-                F,
-                &format!("value reference {vr} is not a Boolean variable: this FMU has none"),
-            ),
-            None => Status::Ok,
-        }
-    }
-
     /// fmi2SetString; `None` is a NULL pointer.
     pub fn set_string(&mut self, vrs: &[u32], values: &[Option<&CStr>]) -> Status {
-        const F: &str = "fmi2SetString";
+        const F: Call = Call::SetString;
         if !self.allowed(F, allowed::SET) {
             return Status::Error;
         }
@@ -1490,11 +1424,15 @@ impl Instance {
 
     /// fmi2DoStep: outputs at t + h for the inputs held over the step; `distance` += speed · h.
     pub fn do_step(&mut self, t: f64, h: f64) -> Status {
-        const F: &str = "fmi2DoStep";
+        const F: Call = Call::DoStep;
         if self.interface == Interface::ModelExchange {
             return self.error(
                 F,
-                "this is a model-exchange instance: the importer's integrator advances it (fmi2SetTime, fmi2CompletedIntegratorStep)",
+                &format!(
+                    "this is a model-exchange instance: the importer's integrator advances it ({}, {})",
+                    self.name(Call::SetTime),
+                    self.name(Call::CompletedIntegratorStep)
+                ),
             );
         }
         if !self.allowed(F, allowed::STEP) {
@@ -1545,7 +1483,7 @@ impl Instance {
     /// The outputs evaluated at the current inputs if an input or parameter was set since they
     /// were made, else the model built (a restored state's outputs stand: see `refresh`). The
     /// status of the outputs.
-    fn up_to_date(&mut self, func: &str) -> Result<Status, Status> {
+    fn up_to_date(&mut self, func: Call) -> Result<Status, Status> {
         if self.v.dirty {
             self.evaluate(func)
         } else {
@@ -1560,7 +1498,7 @@ impl Instance {
     /// exchange: a completed integrator step, at its end point's inputs). A step that would take
     /// an accumulated output out of its documented range is refused before anything changes:
     /// time, distance and the accumulated wear stay as they were. Allocates nothing.
-    fn advance(&mut self, func: &str, t: f64, h: f64) -> Result<(), Status> {
+    fn advance(&mut self, func: Call, t: f64, h: f64) -> Result<(), Status> {
         let speed = self.v.reals[self.index.slot(VR_SPEED)];
         let distance = self.v.reals[self.index.slot(VR_DISTANCE)] + speed * h;
         let scale = self
@@ -1610,7 +1548,7 @@ impl Instance {
     /// output is among them.
     pub fn fmi3_values(
         &self,
-        func: &str,
+        func: impl Func,
         vrs: &[u32],
         ty: Fmi3Type,
     ) -> Result<(usize, Wants), Status> {
@@ -1676,7 +1614,7 @@ impl Instance {
     /// FMI 3.0: check `nValues` against what the value references hold.
     pub fn fmi3_count(
         &self,
-        func: &str,
+        func: impl Func,
         vrs: &[u32],
         ty: Fmi3Type,
         n_values: usize,
@@ -1696,7 +1634,7 @@ impl Instance {
 
     /// fmi3GetFloat64: scalars and whole arrays, `out.len()` the importer's `nValues`.
     pub fn get_float64(&mut self, vrs: &[u32], out: &mut [f64]) -> Status {
-        const F: &str = "fmi3GetFloat64";
+        const F: Call = Call::GetFloat64;
         if !self.allowed(F, allowed::GET) {
             return Status::Error;
         }
@@ -1722,7 +1660,7 @@ impl Instance {
 
     /// fmi3SetFloat64 (no array is settable: they are outputs and calculated parameters).
     pub fn set_float64(&mut self, vrs: &[u32], values: &[f64]) -> Status {
-        const F: &str = "fmi3SetFloat64";
+        const F: Call = Call::SetFloat64;
         if !self.allowed(F, allowed::SET) {
             return Status::Error;
         }
@@ -1800,7 +1738,7 @@ impl Instance {
 
     /// fmi2GetFMUstate.
     pub fn get_state(&self) -> Result<Snapshot, Status> {
-        if !self.allowed("fmi2GetFMUstate", allowed::ANY) {
+        if !self.allowed(Call::GetFMUState, allowed::ANY) {
             return Err(Status::Error);
         }
         Ok(self.v.clone())
@@ -1808,7 +1746,7 @@ impl Instance {
 
     /// fmi2GetFMUstate into an existing snapshot.
     pub fn get_state_into(&self, s: &mut Snapshot) -> Status {
-        if !self.allowed("fmi2GetFMUstate", allowed::ANY) {
+        if !self.allowed(Call::GetFMUState, allowed::ANY) {
             return Status::Error;
         }
         s.clone_from(&self.v);
@@ -1817,11 +1755,11 @@ impl Instance {
 
     /// fmi2SetFMUstate.
     pub fn set_state(&mut self, s: &Snapshot) -> Status {
-        if !self.allowed("fmi2SetFMUstate", allowed::ANY) {
+        if !self.allowed(Call::SetFMUState, allowed::ANY) {
             return Status::Error;
         }
         if let Err(e) = self.validate(s) {
-            return self.error("fmi2SetFMUstate", &e);
+            return self.error(Call::SetFMUState, &e);
         }
         let params_changed = REAL_PARAMS.iter().any(|d| {
             let k = self.index.slot(d.vr);
@@ -1936,7 +1874,7 @@ impl Instance {
         if (s.me && s.state == State::StepComplete) || (!s.me && me_state) {
             return Err(format!(
                 "state {} in a state of the other interface: not a state this FMU saved (corrupted?)",
-                s.state.name()
+                (self.adapter.state_name)(s.state)
             ));
         }
         if s.me != (self.interface == Interface::ModelExchange) {
@@ -2183,16 +2121,16 @@ impl Fmi3Type {
             Fmi3Type::None => "(none)",
         }
     }
-    fn getter(self) -> &'static str {
+    fn getter(self) -> Call {
         match self {
-            Fmi3Type::Int64 => "fmi3GetInt64",
-            _ => "fmi3GetInt32",
+            Fmi3Type::Int64 => Call::GetInt64,
+            _ => Call::GetInt32,
         }
     }
-    fn setter(self) -> &'static str {
+    fn setter(self) -> Call {
         match self {
-            Fmi3Type::Int64 => "fmi3SetInt64",
-            _ => "fmi3SetInt32",
+            Fmi3Type::Int64 => Call::SetInt64,
+            _ => Call::SetInt32,
         }
     }
 }

@@ -25,6 +25,7 @@
 
 use super::{Instance, Status, allowed};
 use crate::boundary::variables::{Causality, INPUTS, InputDef};
+use crate::fmu::adapter::Call;
 use crate::model::STATUS_NOT_CONVERGED;
 
 /// The absolute difference step of an input with `unit` (see the module docs).
@@ -44,12 +45,12 @@ impl Instance {
     /// into `out`.
     pub fn directional_derivative(
         &mut self,
-        func: &str,
         unknowns: &[u32],
         knowns: &[u32],
         seed: &[f64],
         out: &mut [f64],
     ) -> Status {
+        let func = Call::GetDirectionalDerivative;
         if !self.allowed(func, allowed::INIT | allowed::RUNNING | allowed::TERMINATED) {
             return Status::Error;
         }
@@ -143,7 +144,7 @@ impl Instance {
                     self.log(
                         Status::Discard,
                         super::LOG_WARNING,
-                        &format!("{func}: {msg}"),
+                        &format!("{}: {msg}", self.name(func)),
                     );
                     return Status::Discard;
                 }
@@ -169,7 +170,8 @@ impl Instance {
                 Status::Warning,
                 super::LOG_WARNING,
                 &format!(
-                    "{func}: a quasi-static solve at the perturbed inputs did not converge: the derivatives hold to the solve's tolerance only"
+                    "{}: a quasi-static solve at the perturbed inputs did not converge: the derivatives hold to the solve's tolerance only",
+                    self.name(func)
                 ),
             );
         }

@@ -26,6 +26,7 @@
 #![deny(unsafe_code)]
 
 use super::{Instance, Interface, State, Status, allowed};
+use crate::fmu::adapter::{Call, Func};
 
 /// What an event-mode update tells the importer (`fmi2EventInfo`, the out-arguments of
 /// `fmi3UpdateDiscreteStates`).
@@ -49,14 +50,9 @@ impl Instance {
         self.interface
     }
 
-    /// The instantiation function of this instance's standard and interface (for messages).
-    pub fn instantiate_name(&self) -> &'static str {
-        self.adapter.instantiate(self.interface)
-    }
-
     /// A model-exchange function on this instance: logs and refuses if it is a co-simulation one
     /// or the state does not allow `func`.
-    pub fn model_exchange(&self, func: &str, mask: u8) -> bool {
+    pub fn model_exchange(&self, func: impl Func, mask: u8) -> bool {
         if self.interface != Interface::ModelExchange {
             self.error(
                 func,
@@ -71,7 +67,7 @@ impl Instance {
     /// last one (FMI 2.0 §3.2.3, FMI 3.0 `fmi3SetTime`: an integrator may go back within its last
     /// step), to a round-off of 1e-9 relative.
     pub fn set_time(&mut self, t: f64) -> Status {
-        const F: &str = "fmi2SetTime";
+        const F: Call = Call::SetTime;
         if !self.model_exchange(F, allowed::EVENT | allowed::CONT) {
             return Status::Error;
         }
@@ -93,7 +89,7 @@ impl Instance {
 
     /// fmi2EnterEventMode: the wear and distance accumulated up to the event's time.
     pub fn enter_event_mode(&mut self) -> Status {
-        const F: &str = "fmi2EnterEventMode";
+        const F: Call = Call::EnterEventMode;
         if !self.model_exchange(F, allowed::EVENT | allowed::CONT) {
             return Status::Error;
         }
@@ -109,7 +105,7 @@ impl Instance {
     /// fmi2NewDiscreteStates: a pending profile update is made (the outputs are those of the
     /// worn wheels from the next getter on).
     pub fn new_discrete_states(&mut self) -> Result<EventInfo, Status> {
-        const F: &str = "fmi2NewDiscreteStates";
+        const F: Call = Call::UpdateDiscreteStates;
         if !self.model_exchange(F, allowed::EVENT) {
             return Err(Status::Error);
         }
@@ -123,7 +119,7 @@ impl Instance {
 
     /// fmi2EnterContinuousTimeMode.
     pub fn enter_continuous_time_mode(&mut self) -> Status {
-        const F: &str = "fmi2EnterContinuousTimeMode";
+        const F: Call = Call::EnterContinuousTimeMode;
         if !self.model_exchange(F, allowed::EVENT) {
             return Status::Error;
         }
@@ -134,7 +130,7 @@ impl Instance {
     /// fmi2CompletedIntegratorStep: the wear and distance of the step accumulated at its end
     /// point; `Ok(true)` asks for event mode (a profile update is due).
     pub fn completed_integrator_step(&mut self) -> Result<(Status, bool), Status> {
-        const F: &str = "fmi2CompletedIntegratorStep";
+        const F: Call = Call::CompletedIntegratorStep;
         if !self.model_exchange(F, allowed::CONT) {
             return Err(Status::Error);
         }
@@ -146,7 +142,7 @@ impl Instance {
     }
 
     /// Accumulate from the last completed step to the current time, at the current inputs.
-    pub(super) fn complete_to_now(&mut self, func: &str) -> Result<Status, Status> {
+    pub(super) fn complete_to_now(&mut self, func: Call) -> Result<Status, Status> {
         let status = self.up_to_date(func)?;
         // the accepted point's warm start and patch numbering start the evaluations up to the
         // next one
@@ -163,7 +159,7 @@ impl Instance {
     }
 
     /// The continuous-state functions with nx = 0: fmi2OK for an empty array, else an error.
-    pub fn no_continuous_states(&self, func: &str, mask: u8, n: usize, what: &str) -> Status {
+    pub fn no_continuous_states(&self, func: impl Func, mask: u8, n: usize, what: &str) -> Status {
         if !self.model_exchange(func, mask) {
             return Status::Error;
         }

@@ -1,0 +1,63 @@
+//! The adapter FMI 3.0 instances get ([`crate::fmu::adapter::Adapter`]): the instantiation token
+//! of the FMI 3.0 model description, the `fmi3*` name of each of the instance's operations and
+//! FMI 3.0's names of the states.
+#![deny(unsafe_code)]
+
+use crate::fmu::adapter::{Adapter, Call};
+use crate::fmu::instance::{Interface, State};
+
+/// The FMI 3.0 adapter.
+pub static ADAPTER: Adapter = Adapter {
+    token: super::description::instantiation_token,
+    token_name: "instantiation token",
+    name,
+    state_name,
+};
+
+/// The FMI 3.0 function of a call.
+fn name(call: Call) -> &'static str {
+    match call {
+        Call::Instantiate(Interface::CoSimulation) => "fmi3InstantiateCoSimulation",
+        Call::Instantiate(Interface::ModelExchange) => "fmi3InstantiateModelExchange",
+        Call::SetDebugLogging => "fmi3SetDebugLogging",
+        // the start and stop time are arguments of fmi3EnterInitializationMode
+        Call::SetupExperiment | Call::EnterInitializationMode => "fmi3EnterInitializationMode",
+        Call::ExitInitializationMode => "fmi3ExitInitializationMode",
+        Call::Terminate => "fmi3Terminate",
+        Call::Reset => "fmi3Reset",
+        Call::GetFloat64 => "fmi3GetFloat64",
+        Call::SetFloat64 => "fmi3SetFloat64",
+        Call::GetInt32 => "fmi3GetInt32",
+        Call::SetInt32 => "fmi3SetInt32",
+        Call::GetInt64 => "fmi3GetInt64",
+        Call::SetInt64 => "fmi3SetInt64",
+        Call::GetString => "fmi3GetString",
+        Call::SetString => "fmi3SetString",
+        Call::GetFMUState => "fmi3GetFMUState",
+        Call::SetFMUState => "fmi3SetFMUState",
+        Call::FreeFMUState => "fmi3FreeFMUState",
+        Call::SerializedFMUStateSize => "fmi3SerializedFMUStateSize",
+        Call::SerializeFMUState => "fmi3SerializeFMUState",
+        Call::DeserializeFMUState => "fmi3DeserializeFMUState",
+        Call::GetDirectionalDerivative => "fmi3GetDirectionalDerivative",
+        Call::DoStep => "fmi3DoStep",
+        Call::SetTime => "fmi3SetTime",
+        Call::EnterEventMode => "fmi3EnterEventMode",
+        Call::UpdateDiscreteStates => "fmi3UpdateDiscreteStates",
+        Call::EnterContinuousTimeMode => "fmi3EnterContinuousTimeMode",
+        Call::CompletedIntegratorStep => "fmi3CompletedIntegratorStep",
+    }
+}
+
+/// The FMI 3.0 name of a state (co-simulation's initialised state is Step Mode).
+fn state_name(s: State) -> &'static str {
+    match s {
+        State::Instantiated => "Instantiated",
+        State::InitializationMode => "InitializationMode",
+        State::StepComplete => "StepMode",
+        State::Terminated => "Terminated",
+        State::Error => "Error",
+        State::EventMode => "EventMode",
+        State::ContinuousTimeMode => "ContinuousTimeMode",
+    }
+}

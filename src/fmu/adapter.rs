@@ -1,0 +1,104 @@
+//! What a standard's adapter gives the neutral instance: the instance's operations ([`Call`])
+//! and, per standard ([`Adapter`]), the function name of each, the names of the states, and the
+//! token its model description carries. The instance writes every message through these, so a
+//! message names the functions and states of the standard the importer calls; no text is
+//! translated afterwards.
+#![deny(unsafe_code)]
+
+use super::instance::{Interface, State};
+
+/// The instance's operations, as each standard's adapter names them (its [`Adapter::name`]).
+/// The names are those of the standard's functions: `SetupExperiment` is `fmi2SetupExperiment`
+/// in FMI 2.0 and part of `fmi3EnterInitializationMode` in FMI 3.0; `GetFloat64` is
+/// `fmi2GetReal` and `fmi3GetFloat64`; `GetInt32` and `GetInt64` are both `fmi2GetInteger`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Call {
+    /// Instantiation for an interface.
+    Instantiate(Interface),
+    /// Debug logging on or off.
+    SetDebugLogging,
+    /// The start and stop time.
+    SetupExperiment,
+    /// Into initialisation mode.
+    EnterInitializationMode,
+    /// Out of initialisation mode.
+    ExitInitializationMode,
+    /// The end of the run.
+    Terminate,
+    /// Back to the start values.
+    Reset,
+    /// Read Float64 (FMI 2.0: Real) values.
+    GetFloat64,
+    /// Write Float64 (FMI 2.0: Real) values.
+    SetFloat64,
+    /// Read Int32 (FMI 2.0: Integer) values.
+    GetInt32,
+    /// Write Int32 (FMI 2.0: Integer) values.
+    SetInt32,
+    /// Read Int64 values (FMI 3.0's Enumerations).
+    GetInt64,
+    /// Write Int64 values (FMI 3.0's Enumerations).
+    SetInt64,
+    /// Read String values.
+    GetString,
+    /// Write String values.
+    SetString,
+    /// Save the instance's state.
+    GetFMUState,
+    /// Restore a saved state.
+    SetFMUState,
+    /// Free a saved state.
+    FreeFMUState,
+    /// The size of a state's serialisation.
+    SerializedFMUStateSize,
+    /// Serialise a state.
+    SerializeFMUState,
+    /// A state from its serialisation.
+    DeserializeFMUState,
+    /// The directional derivatives.
+    GetDirectionalDerivative,
+    /// A co-simulation step.
+    DoStep,
+    /// Model exchange: the time.
+    SetTime,
+    /// Model exchange: into event mode.
+    EnterEventMode,
+    /// Model exchange: the event's update (FMI 2.0 `fmi2NewDiscreteStates`).
+    UpdateDiscreteStates,
+    /// Model exchange: into continuous-time mode.
+    EnterContinuousTimeMode,
+    /// Model exchange: an accepted integrator step.
+    CompletedIntegratorStep,
+}
+
+/// What a standard's adapter gives its instances ([`crate::fmi2::adapter::ADAPTER`],
+/// [`crate::fmi3::adapter::ADAPTER`]).
+pub struct Adapter {
+    /// The GUID (FMI 2.0) or instantiation token (FMI 3.0) of the adapter's model description.
+    pub token: fn() -> String,
+    /// What the token is called in messages ("GUID", "instantiation token").
+    pub token_name: &'static str,
+    /// The standard's function that makes a call.
+    pub name: fn(Call) -> &'static str,
+    /// The standard's name of a state.
+    pub state_name: fn(State) -> &'static str,
+}
+
+/// The function a message names: one of the instance's operations (named by the adapter), or
+/// a function of the adapter's own, by its name.
+pub trait Func: Copy {
+    /// The function's name under `adapter`.
+    fn name(self, adapter: &Adapter) -> &'static str;
+}
+
+impl Func for Call {
+    fn name(self, adapter: &Adapter) -> &'static str {
+        (adapter.name)(self)
+    }
+}
+
+impl Func for &'static str {
+    fn name(self, _: &Adapter) -> &'static str {
+        self
+    }
+}
