@@ -1,16 +1,18 @@
 //! The adapter FMI 2.0 instances get ([`crate::fmu::adapter::Adapter`]): the GUID of the FMI 2.0
-//! model description, the `fmi2*` name of each of the instance's operations and FMI 2.0's names
-//! of the states.
+//! model description, the `fmi2*` name of each of the instance's operations, the states each is
+//! allowed in and FMI 2.0's names of the states.
 #![deny(unsafe_code)]
 
 use crate::fmu::adapter::{Adapter, Call};
 use crate::fmu::instance::State;
+use crate::fmu::instance::allowed::*;
 
 /// The FMI 2.0 adapter.
 pub static ADAPTER: Adapter = Adapter {
     token: super::description::guid,
     token_name: "GUID",
     name,
+    allowed,
     state_name,
 };
 
@@ -44,6 +46,31 @@ fn name(call: Call) -> &'static str {
         Call::UpdateDiscreteStates => "fmi2NewDiscreteStates",
         Call::EnterContinuousTimeMode => "fmi2EnterContinuousTimeMode",
         Call::CompletedIntegratorStep => "fmi2CompletedIntegratorStep",
+    }
+}
+
+/// The states a call is allowed in.
+fn allowed(call: Call) -> u8 {
+    match call {
+        Call::Instantiate(_)
+        | Call::SetDebugLogging
+        | Call::Reset
+        | Call::GetFMUState
+        | Call::SetFMUState
+        | Call::FreeFMUState
+        | Call::SerializedFMUStateSize
+        | Call::SerializeFMUState
+        | Call::DeserializeFMUState => ANY,
+        Call::SetupExperiment | Call::EnterInitializationMode => INSTANTIATED,
+        Call::ExitInitializationMode => INIT,
+        Call::Terminate => RUNNING,
+        Call::GetFloat64 | Call::GetInt32 | Call::GetInt64 | Call::GetString => GET,
+        Call::SetFloat64 | Call::SetInt32 | Call::SetInt64 | Call::SetString => SET,
+        Call::GetDirectionalDerivative => INIT | RUNNING | TERMINATED,
+        Call::DoStep => STEP,
+        Call::SetTime | Call::EnterEventMode => EVENT | CONT,
+        Call::UpdateDiscreteStates | Call::EnterContinuousTimeMode => EVENT,
+        Call::CompletedIntegratorStep => CONT,
     }
 }
 

@@ -365,7 +365,7 @@ accessor!(
 
 /// A Boolean getter or setter: this FMU has no Boolean variable (nvr = 0 succeeds).
 fn no_booleans(inst: &Instance, func: &'static str, states: u8, vrs: &[u32]) -> Status {
-    if !inst.allowed(func, states) {
+    if !inst.allowed_in(func, states) {
         return Status::Error;
     }
     match vrs.first() {
@@ -754,7 +754,7 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     // SAFETY: the caller's contract.
     unsafe {
         call(c, F, |inst| {
-            if !inst.allowed(F, allowed::SET) {
+            if !inst.allowed_in(F, allowed::SET) {
                 return Status::Error;
             }
             inst.error(
@@ -781,7 +781,7 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     // SAFETY: the caller's contract.
     unsafe {
         call(c, F, |inst| {
-            if !inst.allowed(F, allowed::GET) {
+            if !inst.allowed_in(F, allowed::GET) {
                 return Status::Error;
             }
             inst.error(F, "not supported (maxOutputDerivativeOrder = 0)")
@@ -850,7 +850,7 @@ unsafe fn status_query<T>(
     // SAFETY: the caller's contract.
     unsafe {
         call(c, func, |inst| {
-            if !inst.allowed(func, STATUS_STATES) {
+            if !inst.allowed_in(func, STATUS_STATES) {
                 return Status::Error;
             }
             match answer {

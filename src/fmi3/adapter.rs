@@ -1,9 +1,10 @@
 //! The adapter FMI 3.0 instances get ([`crate::fmu::adapter::Adapter`]): the instantiation token
-//! of the FMI 3.0 model description, the `fmi3*` name of each of the instance's operations and
-//! FMI 3.0's names of the states.
+//! of the FMI 3.0 model description, the `fmi3*` name of each of the instance's operations, the
+//! states each is allowed in and FMI 3.0's names of the states.
 #![deny(unsafe_code)]
 
 use crate::fmu::adapter::{Adapter, Call};
+use crate::fmu::instance::allowed::*;
 use crate::fmu::instance::{Interface, State};
 
 /// The FMI 3.0 adapter.
@@ -11,6 +12,7 @@ pub static ADAPTER: Adapter = Adapter {
     token: super::description::instantiation_token,
     token_name: "instantiation token",
     name,
+    allowed,
     state_name,
 };
 
@@ -46,6 +48,32 @@ fn name(call: Call) -> &'static str {
         Call::UpdateDiscreteStates => "fmi3UpdateDiscreteStates",
         Call::EnterContinuousTimeMode => "fmi3EnterContinuousTimeMode",
         Call::CompletedIntegratorStep => "fmi3CompletedIntegratorStep",
+    }
+}
+
+/// The states a call is allowed in.
+fn allowed(call: Call) -> u8 {
+    match call {
+        Call::Instantiate(_)
+        | Call::SetDebugLogging
+        | Call::Reset
+        | Call::GetFMUState
+        | Call::SetFMUState
+        | Call::FreeFMUState
+        | Call::SerializedFMUStateSize
+        | Call::SerializeFMUState
+        | Call::DeserializeFMUState => ANY,
+        Call::SetupExperiment | Call::EnterInitializationMode => INSTANTIATED,
+        Call::ExitInitializationMode => INIT,
+        Call::Terminate => RUNNING,
+        Call::GetFloat64 | Call::GetInt32 | Call::GetInt64 | Call::GetString => GET,
+        Call::SetFloat64 | Call::SetInt32 | Call::SetInt64 | Call::SetString => SET,
+        Call::GetDirectionalDerivative => INIT | RUNNING | TERMINATED,
+        Call::DoStep => STEP,
+        // from continuous-time mode only (FMI 2.0 also allows both in event mode)
+        Call::SetTime | Call::EnterEventMode => CONT,
+        Call::UpdateDiscreteStates | Call::EnterContinuousTimeMode => EVENT,
+        Call::CompletedIntegratorStep => CONT,
     }
 }
 

@@ -578,7 +578,7 @@ unsafe fn none_of_type(
     n_values: usize,
     states: u8,
 ) -> Status {
-    if !inst.allowed(func, states) {
+    if !inst.allowed_in(func, states) {
         return Status::Error;
     }
     // SAFETY: the caller's contract.
@@ -647,7 +647,7 @@ pub unsafe extern "C" fn fmi3GetString(
             let Some(vals) = slice_mut(value, n_values) else {
                 return null_arg(inst, F, "values");
             };
-            if !inst.allowed(F, allowed::GET) {
+            if !inst.allowed_in(F, allowed::GET) {
                 return Status::Error;
             }
             if let Err(s) = inst.fmi3_count(F, vrs, Fmi3Type::String, n_values) {
@@ -680,7 +680,7 @@ pub unsafe extern "C" fn fmi3SetString(
             let Some(vals) = slice(value, n_values) else {
                 return null_arg(inst, F, "values");
             };
-            if !inst.allowed(F, allowed::SET) {
+            if !inst.allowed_in(F, allowed::SET) {
                 return Status::Error;
             }
             if let Err(s) = inst.fmi3_count(F, vrs, Fmi3Type::String, n_values) {
@@ -1046,15 +1046,7 @@ unsupported_fns! {
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3EnterEventMode(c: Instance3) -> Status3 {
     // SAFETY: the caller's contract.
-    unsafe {
-        call(c, "fmi3EnterEventMode", |i| {
-            // FMI 3.0: from continuous-time mode only (FMI 2.0 also allows it in event mode)
-            if !i.model_exchange("fmi3EnterEventMode", allowed::CONT) {
-                return Status::Error;
-            }
-            i.enter_event_mode()
-        })
-    }
+    unsafe { call(c, "fmi3EnterEventMode", |i| i.enter_event_mode()) }
 }
 
 /// Model exchange: leave event mode for the integration.
@@ -1153,15 +1145,7 @@ pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3SetTime(c: Instance3, time: Float64) -> Status3 {
     // SAFETY: the caller's contract.
-    unsafe {
-        call(c, "fmi3SetTime", |i| {
-            // FMI 3.0: in continuous-time mode only (FMI 2.0 also allows it in event mode)
-            if !i.model_exchange("fmi3SetTime", allowed::CONT) {
-                return Status::Error;
-            }
-            i.set_time(time)
-        })
-    }
+    unsafe { call(c, "fmi3SetTime", |i| i.set_time(time)) }
 }
 
 macro_rules! no_states {
@@ -1210,7 +1194,7 @@ macro_rules! counts {
                 // SAFETY: the caller's contract.
                 unsafe {
                     call(c, F, |inst| {
-                        if !inst.model_exchange(F, allowed::ANY) {
+                        if !inst.model_exchange_in(F, allowed::ANY) {
                             return Status::Error;
                         }
                         if n.is_null() {

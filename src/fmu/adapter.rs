@@ -1,5 +1,6 @@
 //! What a standard's adapter gives the neutral instance: the instance's operations ([`Call`])
-//! and, per standard ([`Adapter`]), the function name of each, the names of the states, and the
+//! and, per standard ([`Adapter`]), the function name of each, the states each is allowed in
+//! (sets of [`allowed`](super::instance::allowed) bits), the names of the states, and the
 //! token its model description carries. The instance writes every message through these, so a
 //! message names the functions and states of the standard the importer calls; no text is
 //! translated afterwards.
@@ -80,6 +81,9 @@ pub struct Adapter {
     pub token_name: &'static str,
     /// The standard's function that makes a call.
     pub name: fn(Call) -> &'static str,
+    /// The states a call is allowed in (a set of [`allowed`](super::instance::allowed) bits):
+    /// any other refuses it, with a message that names the states.
+    pub allowed: fn(Call) -> u8,
     /// The standard's name of a state.
     pub state_name: fn(State) -> &'static str,
 }

@@ -7,7 +7,7 @@ use std::ffi::c_void;
 use std::ptr;
 
 use crate::fmu::adapter::Call;
-use crate::fmu::instance::{Instance, Snapshot, Status, allowed};
+use crate::fmu::instance::{Instance, Snapshot, Status};
 use crate::handle::{self, Guard, Refused};
 use crate::handle::{slice, slice_mut};
 
@@ -189,7 +189,7 @@ pub(crate) unsafe fn deserialize(
     let Some(data) = (unsafe { slice(bytes, size) }) else {
         return inst.null_arg(func, "serializedState");
     };
-    if !inst.allowed(func, allowed::ANY) {
+    if !inst.allowed(func) {
         return Status::Error;
     }
     match inst.deserialize(data) {

@@ -118,7 +118,8 @@ impl State {
     }
 }
 
-/// Sets of states in which a function is allowed.
+/// The state bits, and the sets of them, that the adapters' tables of allowed states are written
+/// in ([`Adapter::allowed`]).
 pub mod allowed {
     /// Instantiated.
     pub const INSTANTIATED: u8 = 1;
@@ -595,8 +596,15 @@ impl Instance {
         );
     }
 
-    /// Check that `f` may be called now; logs and returns `false` if not.
-    pub fn allowed(&self, f: impl Func, mask: u8) -> bool {
+    /// Check that `call` may be called now (in a state the adapter allows it in); logs and
+    /// returns `false` if not.
+    pub fn allowed(&self, call: Call) -> bool {
+        self.allowed_in(call, (self.adapter.allowed)(call))
+    }
+
+    /// Check that `f` (a function of the adapter's own) may be called now, in the states
+    /// `mask`; logs and returns `false` if not.
+    pub fn allowed_in(&self, f: impl Func, mask: u8) -> bool {
         if mask & self.v.state.bit() != 0 {
             return true;
         }
@@ -628,7 +636,7 @@ impl Instance {
     /// fmi2SetDebugLogging.
     pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Status {
         const F: Call = Call::SetDebugLogging;
-        if !self.allowed(F, allowed::ANY) {
+        if !self.allowed(F) {
             return Status::Error;
         }
         if categories.is_empty() {
@@ -663,7 +671,7 @@ impl Instance {
     /// fmi2SetupExperiment.
     pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Status {
         const F: Call = Call::SetupExperiment;
-        if !self.allowed(F, allowed::INSTANTIATED) {
+        if !self.allowed(F) {
             return Status::Error;
         }
         if !start.is_finite() {
@@ -684,7 +692,7 @@ impl Instance {
 
     /// fmi2EnterInitializationMode.
     pub fn enter_initialization_mode(&mut self) -> Status {
-        if !self.allowed(Call::EnterInitializationMode, allowed::INSTANTIATED) {
+        if !self.allowed(Call::EnterInitializationMode) {
             return Status::Error;
         }
         self.v.state = State::InitializationMode;
@@ -696,7 +704,7 @@ impl Instance {
     /// the start time.
     pub fn exit_initialization_mode(&mut self) -> Status {
         const F: Call = Call::ExitInitializationMode;
-        if !self.allowed(F, allowed::INIT) {
+        if !self.allowed(F) {
             return Status::Error;
         }
         let mut status = self.outputs_status();
@@ -718,7 +726,7 @@ impl Instance {
     /// fmi2Terminate.
     pub fn terminate(&mut self) -> Status {
         const F: Call = Call::Terminate;
-        if !self.allowed(F, allowed::RUNNING) {
+        if !self.allowed(F) {
             return Status::Error;
         }
         // model exchange: the wear and distance of the way since the last completed step
@@ -734,7 +742,7 @@ impl Instance {
     /// fmi2Reset: back to Instantiated with the start values (the model is kept if the
     /// parameters come back the same).
     pub fn reset(&mut self) -> Status {
-        if !self.allowed(Call::Reset, allowed::ANY) {
+        if !self.allowed(Call::Reset) {
             return Status::Error;
         }
         self.set_start_values();
@@ -1272,7 +1280,7 @@ impl Instance {
     /// Before a getter of `ty`: the state allows it, every value reference is one of `ty`, and
     /// the outputs are up to date if any is requested.
     fn prepare_get(&mut self, func: Call, vrs: &[u32], ty: &str) -> Result<Status, Status> {
-        if !self.allowed(func, allowed::GET) {
+        if !self.allowed(func) {
             return Err(Status::Error);
         }
         let (mut wants, mut calc) = (false, false);
@@ -1311,7 +1319,7 @@ impl Instance {
     /// fmi2GetString: pointers valid until the value is set again or the instance is freed.
     pub fn get_string(&mut self, vrs: &[u32], out: &mut [*const c_char]) -> Status {
         const F: Call = Call::GetString;
-        if !self.allowed(F, allowed::GET) {
+        if !self.allowed(F) {
             return Status::Error;
         }
         for &vr in vrs {
@@ -1328,7 +1336,7 @@ impl Instance {
     /// fmi2SetReal.
     pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Status {
         const F: Call = Call::SetFloat64;
-        if !self.allowed(F, allowed::SET) {
+        if !self.allowed(F) {
             return Status::Error;
         }
         for &vr in vrs {
@@ -1354,7 +1362,7 @@ impl Instance {
     /// fmi2SetInteger (Integers and Enumerations; an Enumeration value is checked here).
     pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Status {
         const F: Call = Call::SetInt32;
-        if !self.allowed(F, allowed::SET) {
+        if !self.allowed(F) {
             return Status::Error;
         }
         for (&vr, &x) in vrs.iter().zip(values) {
@@ -1398,7 +1406,7 @@ impl Instance {
     /// fmi2SetString; `None` is a NULL pointer.
     pub fn set_string(&mut self, vrs: &[u32], values: &[Option<&CStr>]) -> Status {
         const F: Call = Call::SetString;
-        if !self.allowed(F, allowed::SET) {
+        if !self.allowed(F) {
             return Status::Error;
         }
         for (&vr, x) in vrs.iter().zip(values) {
@@ -1435,7 +1443,7 @@ impl Instance {
                 ),
             );
         }
-        if !self.allowed(F, allowed::STEP) {
+        if !self.allowed(F) {
             return Status::Error;
         }
         if !(h.is_finite() && h >= 0.0) {
@@ -1635,7 +1643,7 @@ impl Instance {
     /// fmi3GetFloat64: scalars and whole arrays, `out.len()` the importer's `nValues`.
     pub fn get_float64(&mut self, vrs: &[u32], out: &mut [f64]) -> Status {
         const F: Call = Call::GetFloat64;
-        if !self.allowed(F, allowed::GET) {
+        if !self.allowed(F) {
             return Status::Error;
         }
         let wants = match self.fmi3_count(F, vrs, Fmi3Type::Float64, out.len()) {
@@ -1661,7 +1669,7 @@ impl Instance {
     /// fmi3SetFloat64 (no array is settable: they are outputs and calculated parameters).
     pub fn set_float64(&mut self, vrs: &[u32], values: &[f64]) -> Status {
         const F: Call = Call::SetFloat64;
-        if !self.allowed(F, allowed::SET) {
+        if !self.allowed(F) {
             return Status::Error;
         }
         if let Err(s) = self.fmi3_count(F, vrs, Fmi3Type::Float64, values.len()) {
@@ -1690,7 +1698,7 @@ impl Instance {
     /// fmi3GetInt32 (the Integer variables) and fmi3GetInt64 (the Enumerations).
     pub fn get_int(&mut self, vrs: &[u32], out: &mut [i64], ty: Fmi3Type) -> Status {
         let f = ty.getter();
-        if !self.allowed(f, allowed::GET) {
+        if !self.allowed(f) {
             return Status::Error;
         }
         let wants = match self.fmi3_count(f, vrs, ty, out.len()) {
@@ -1711,7 +1719,7 @@ impl Instance {
     /// value beyond the 32-bit range is refused like any value that is not an item.
     pub fn set_int(&mut self, vrs: &[u32], values: &[i64], ty: Fmi3Type) -> Status {
         let f = ty.setter();
-        if !self.allowed(f, allowed::SET) {
+        if !self.allowed(f) {
             return Status::Error;
         }
         if let Err(s) = self.fmi3_count(f, vrs, ty, values.len()) {
@@ -1738,7 +1746,7 @@ impl Instance {
 
     /// fmi2GetFMUstate.
     pub fn get_state(&self) -> Result<Snapshot, Status> {
-        if !self.allowed(Call::GetFMUState, allowed::ANY) {
+        if !self.allowed(Call::GetFMUState) {
             return Err(Status::Error);
         }
         Ok(self.v.clone())
@@ -1746,7 +1754,7 @@ impl Instance {
 
     /// fmi2GetFMUstate into an existing snapshot.
     pub fn get_state_into(&self, s: &mut Snapshot) -> Status {
-        if !self.allowed(Call::GetFMUState, allowed::ANY) {
+        if !self.allowed(Call::GetFMUState) {
             return Status::Error;
         }
         s.clone_from(&self.v);
@@ -1755,7 +1763,7 @@ impl Instance {
 
     /// fmi2SetFMUstate.
     pub fn set_state(&mut self, s: &Snapshot) -> Status {
-        if !self.allowed(Call::SetFMUState, allowed::ANY) {
+        if !self.allowed(Call::SetFMUState) {
             return Status::Error;
         }
         if let Err(e) = self.validate(s) {

@@ -23,7 +23,7 @@
 //! derivatives are 0.
 #![deny(unsafe_code)]
 
-use super::{Instance, Status, allowed};
+use super::{Instance, Status};
 use crate::boundary::variables::{Causality, INPUTS, InputDef};
 use crate::fmu::adapter::Call;
 use crate::model::STATUS_NOT_CONVERGED;
@@ -51,7 +51,7 @@ impl Instance {
         out: &mut [f64],
     ) -> Status {
         let func = Call::GetDirectionalDerivative;
-        if !self.allowed(func, allowed::INIT | allowed::RUNNING | allowed::TERMINATED) {
+        if !self.allowed(func) {
             return Status::Error;
         }
         let mut defs: [Option<&'static InputDef>; INPUTS.len()] = [None; INPUTS.len()];

@@ -25,7 +25,7 @@
 //! next event.
 #![deny(unsafe_code)]
 
-use super::{Instance, Interface, State, Status, allowed};
+use super::{Instance, Interface, State, Status};
 use crate::fmu::adapter::{Call, Func};
 
 /// What an event-mode update tells the importer (`fmi2EventInfo`, the out-arguments of
@@ -52,7 +52,7 @@ impl Instance {
 
     /// A model-exchange function on this instance: logs and refuses if it is a co-simulation one
     /// or the state does not allow `func`.
-    pub fn model_exchange(&self, func: impl Func, mask: u8) -> bool {
+    pub fn model_exchange_in(&self, func: impl Func, mask: u8) -> bool {
         if self.interface != Interface::ModelExchange {
             self.error(
                 func,
@@ -60,7 +60,13 @@ impl Instance {
             );
             return false;
         }
-        self.allowed(func, mask)
+        self.allowed_in(func, mask)
+    }
+
+    /// A model-exchange operation: as [`Instance::model_exchange_in`] in the states the adapter
+    /// allows `call` in.
+    fn model_exchange(&self, call: Call) -> bool {
+        self.model_exchange_in(call, (self.adapter.allowed)(call))
     }
 
     /// fmi2SetTime: the time of the next evaluations: not before the completed step before the
@@ -68,7 +74,7 @@ impl Instance {
     /// step), to a round-off of 1e-9 relative.
     pub fn set_time(&mut self, t: f64) -> Status {
         const F: Call = Call::SetTime;
-        if !self.model_exchange(F, allowed::EVENT | allowed::CONT) {
+        if !self.model_exchange(F) {
             return Status::Error;
         }
         // an importer's sum of steps may fall short of a completed time by round-off
@@ -90,7 +96,7 @@ impl Instance {
     /// fmi2EnterEventMode: the wear and distance accumulated up to the event's time.
     pub fn enter_event_mode(&mut self) -> Status {
         const F: Call = Call::EnterEventMode;
-        if !self.model_exchange(F, allowed::EVENT | allowed::CONT) {
+        if !self.model_exchange(F) {
             return Status::Error;
         }
         if self.v.state == State::ContinuousTimeMode {
@@ -106,7 +112,7 @@ impl Instance {
     /// worn wheels from the next getter on).
     pub fn new_discrete_states(&mut self) -> Result<EventInfo, Status> {
         const F: Call = Call::UpdateDiscreteStates;
-        if !self.model_exchange(F, allowed::EVENT) {
+        if !self.model_exchange(F) {
             return Err(Status::Error);
         }
         if self.v.update_pending {
@@ -120,7 +126,7 @@ impl Instance {
     /// fmi2EnterContinuousTimeMode.
     pub fn enter_continuous_time_mode(&mut self) -> Status {
         const F: Call = Call::EnterContinuousTimeMode;
-        if !self.model_exchange(F, allowed::EVENT) {
+        if !self.model_exchange(F) {
             return Status::Error;
         }
         self.v.state = State::ContinuousTimeMode;
@@ -131,7 +137,7 @@ impl Instance {
     /// point; `Ok(true)` asks for event mode (a profile update is due).
     pub fn completed_integrator_step(&mut self) -> Result<(Status, bool), Status> {
         const F: Call = Call::CompletedIntegratorStep;
-        if !self.model_exchange(F, allowed::CONT) {
+        if !self.model_exchange(F) {
             return Err(Status::Error);
         }
         let status = self.complete_to_now(F)?;
@@ -160,7 +166,7 @@ impl Instance {
 
     /// The continuous-state functions with nx = 0: fmi2OK for an empty array, else an error.
     pub fn no_continuous_states(&self, func: impl Func, mask: u8, n: usize, what: &str) -> Status {
-        if !self.model_exchange(func, mask) {
+        if !self.model_exchange_in(func, mask) {
             return Status::Error;
         }
         if n != 0 {
