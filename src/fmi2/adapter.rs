@@ -3,7 +3,7 @@
 //! allowed in and FMI 2.0's names of the states.
 #![deny(unsafe_code)]
 
-use crate::fmu::adapter::{Adapter, Call};
+use crate::fmu::adapter::{Adapter, Call, View};
 use crate::fmu::instance::State;
 use crate::fmu::instance::allowed::*;
 
@@ -14,6 +14,8 @@ pub static ADAPTER: Adapter = Adapter {
     name,
     allowed,
     state_name,
+    view: View::TABLE,
+    no_variable: " is not a Boolean variable: this FMU has none",
 };
 
 /// The FMI 2.0 function of a call.

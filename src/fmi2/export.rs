@@ -343,11 +343,11 @@ macro_rules! accessor {
 
 accessor!(
     /// Read Real variables (outputs are brought up to date with the inputs first).
-    fmi2GetReal, *mut Real, slice_mut, get_real
+    fmi2GetReal, *mut Real, slice_mut, get_float64
 );
 accessor!(
     /// Read Integer and Enumeration variables.
-    fmi2GetInteger, *mut Integer, slice_mut, get_integer
+    fmi2GetInteger, *mut Integer, slice_mut, get_int
 );
 accessor!(
     /// Read String variables; the pointers stay valid until the variable is set again or the
@@ -356,11 +356,11 @@ accessor!(
 );
 accessor!(
     /// Write Real parameters and inputs.
-    fmi2SetReal, *const Real, slice, set_real
+    fmi2SetReal, *const Real, slice, set_float64
 );
 accessor!(
     /// Write Integer and Enumeration parameters.
-    fmi2SetInteger, *const Integer, slice, set_integer
+    fmi2SetInteger, *const Integer, slice, set_int
 );
 
 /// A Boolean getter or setter: this FMU has no Boolean variable (nvr = 0 succeeds).
@@ -368,13 +368,7 @@ fn no_booleans(inst: &Instance, func: &'static str, states: u8, vrs: &[u32]) -> 
     if !inst.allowed_in(func, states) {
         return Status::Error;
     }
-    match vrs.first() {
-        Some(vr) => inst.error(
-            func,
-            &format!("value reference {vr} is not a Boolean variable: this FMU has none"),
-        ),
-        None => Status::Ok,
-    }
+    inst.no_variables(func, vrs, vrs.len())
 }
 
 /// Read Boolean variables: this FMU has none (nvr = 0 succeeds).

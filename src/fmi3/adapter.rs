@@ -3,7 +3,7 @@
 //! states each is allowed in and FMI 3.0's names of the states.
 #![deny(unsafe_code)]
 
-use crate::fmu::adapter::{Adapter, Call};
+use crate::fmu::adapter::{Adapter, Call, ValueType, View};
 use crate::fmu::instance::allowed::*;
 use crate::fmu::instance::{Interface, State};
 
@@ -14,6 +14,22 @@ pub static ADAPTER: Adapter = Adapter {
     name,
     allowed,
     state_name,
+    view: VIEW,
+    no_variable: ": this FMU has no variable of this type",
+};
+
+/// FMI 3.0's variables: each wear array is one Float64 variable; the Enumerations are read and
+/// written as Int64.
+const VIEW: View = View {
+    arrays: true,
+    enumerations: ValueType::Int64,
+    type_name: |ty| match ty {
+        ValueType::Float64 => "Float64",
+        ValueType::Int32 => "Int32",
+        ValueType::Int64 => "Int64 (an Enumeration)",
+        ValueType::String => "String",
+        ValueType::None => "(none)",
+    },
 };
 
 /// The FMI 3.0 function of a call.

@@ -26,7 +26,7 @@ use std::ptr;
 use super::types::*;
 use crate::fmu::adapter::Call;
 use crate::fmu::fmu_state;
-use crate::fmu::instance::{Fmi3Type, Instance, Interface, LogFn, Status, allowed};
+use crate::fmu::instance::{Instance, Interface, LogFn, Status, allowed};
 use crate::handle;
 use crate::handle::{panic_text, slice, slice_mut, text};
 
@@ -451,7 +451,7 @@ pub unsafe extern "C" fn fmi3SetFloat64(
 }
 
 macro_rules! int_access {
-    ($(#[$doc:meta])* $get:ident, $set:ident, $t:ty, $kind:expr) => {
+    ($(#[$doc:meta])* $get:ident, $set:ident, $t:ty) => {
         $(#[$doc])*
         ///
         /// # Safety
@@ -474,15 +474,7 @@ macro_rules! int_access {
                     let Some(vals) = slice_mut(value, n_values) else {
                         return null_arg(inst, F, "values");
                     };
-                    let mut wide = vec![0i64; vals.len()];
-                    let s = inst.get_int(vrs, &mut wide, $kind);
-                    if s == Status::Ok {
-                        for (o, w) in vals.iter_mut().zip(&wide) {
-                            // the values are Integers or Enumeration items: they fit
-                            *o = *w as $t;
-                        }
-                    }
-                    s
+                    inst.get_int::<$t>(vrs, vals)
                 })
             }
         }
@@ -509,8 +501,7 @@ macro_rules! int_access {
                     let Some(vals) = slice(value, n_values) else {
                         return null_arg(inst, F, "values");
                     };
-                    let wide: Vec<i64> = vals.iter().map(|&v| v as i64).collect();
-                    inst.set_int(vrs, &wide, $kind)
+                    inst.set_int::<$t>(vrs, vals)
                 })
             }
         }
@@ -520,11 +511,11 @@ macro_rules! int_access {
 int_access!(
     /// Read or write the Int32 variables (`strips`, `elements`, `S.patches`, `status`,
     /// `profileUpdates`).
-    fmi3GetInt32, fmi3SetInt32, i32, Fmi3Type::Int32
+    fmi3GetInt32, fmi3SetInt32, i32
 );
 int_access!(
     /// Read or write the Enumerations (FMI 3.0 accesses them as Int64; items are 1-based).
-    fmi3GetInt64, fmi3SetInt64, i64, Fmi3Type::Int64
+    fmi3GetInt64, fmi3SetInt64, i64
 );
 
 macro_rules! no_variables {
@@ -585,10 +576,7 @@ unsafe fn none_of_type(
     let Some(vrs) = (unsafe { slice(vr, nvr) }) else {
         return null_arg(inst, func, "valueReferences");
     };
-    match inst.fmi3_count(func, vrs, Fmi3Type::None, n_values) {
-        Ok(_) => Status::Ok,
-        Err(s) => s,
-    }
+    inst.no_variables(func, vrs, n_values)
 }
 
 no_variables!(
@@ -647,12 +635,6 @@ pub unsafe extern "C" fn fmi3GetString(
             let Some(vals) = slice_mut(value, n_values) else {
                 return null_arg(inst, F, "values");
             };
-            if !inst.allowed_in(F, allowed::GET) {
-                return Status::Error;
-            }
-            if let Err(s) = inst.fmi3_count(F, vrs, Fmi3Type::String, n_values) {
-                return s;
-            }
             inst.get_string(vrs, vals)
         })
     }
@@ -680,12 +662,6 @@ pub unsafe extern "C" fn fmi3SetString(
             let Some(vals) = slice(value, n_values) else {
                 return null_arg(inst, F, "values");
             };
-            if !inst.allowed_in(F, allowed::SET) {
-                return Status::Error;
-            }
-            if let Err(s) = inst.fmi3_count(F, vrs, Fmi3Type::String, n_values) {
-                return s;
-            }
             let strs: Vec<Option<&CStr>> = vals
                 .iter()
                 .map(|&p| (!p.is_null()).then(|| CStr::from_ptr(p)))

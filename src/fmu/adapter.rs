@@ -86,6 +86,57 @@ pub struct Adapter {
     pub allowed: fn(Call) -> u8,
     /// The standard's name of a state.
     pub state_name: fn(State) -> &'static str,
+    /// What the standard's model description calls a variable: the terms of the value API.
+    pub view: View,
+    /// What follows "value reference {vr}" in the message of a getter or setter of a type this
+    /// FMU has no variable of.
+    pub no_variable: &'static str,
+}
+
+/// The value types of the instance's value API.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ValueType {
+    /// The Real variables of the table.
+    Float64,
+    /// The Integer variables, and the Enumerations in a view that reads them so.
+    Int32,
+    /// The Enumerations in a view that reads them as 64-bit.
+    Int64,
+    /// The String variables.
+    String,
+    /// A type this FMU has no variable of.
+    None,
+}
+
+/// What a model description calls a variable, for the lookup of value references: the table's
+/// rows as they are ([`View::TABLE`], FMI 2.0's description), or with each wear array one
+/// variable (FMI 3.0's).
+pub struct View {
+    /// Each wear array is one variable of its
+    /// [`WEAR_POINTS`](crate::boundary::variables::WEAR_POINTS) values, at the value reference of
+    /// its (unused) element 0; its elements are none. Else the elements are scalar variables and
+    /// the arrays none.
+    pub arrays: bool,
+    /// The type the Enumerations are read and written as: [`ValueType::Int32`] (with the
+    /// Integers) or [`ValueType::Int64`].
+    pub enumerations: ValueType,
+    /// A type's name in messages.
+    pub type_name: fn(ValueType) -> &'static str,
+}
+
+impl View {
+    /// The variable table's own terms: its rows are the variables, the types are its types
+    /// (Real, Integer with the Enumerations, String).
+    pub const TABLE: View = View {
+        arrays: false,
+        enumerations: ValueType::Int32,
+        type_name: |ty| match ty {
+            ValueType::Float64 => "Real",
+            ValueType::Int32 | ValueType::Int64 => "Integer",
+            ValueType::String => "String",
+            ValueType::None => "(none)",
+        },
+    };
 }
 
 /// The function a message names: one of the instance's operations (named by the adapter), or

@@ -26,7 +26,7 @@
 //! fmi2SetFMUstate or fmi2FreeInstance go on.
 #![deny(unsafe_code)]
 
-use std::ffi::{CStr, CString, c_char};
+use std::ffi::CString;
 use std::path::PathBuf;
 
 use super::adapter::{Adapter, Call, Func};
@@ -36,8 +36,8 @@ use crate::boundary::si::{WrwResult, WrwState, WrwWheel};
 use crate::boundary::variables::{
     Causality, FMU_PATCHES, INPUTS, INT_PARAMS, INT_VR, PATCH_OUTPUTS, REAL_PARAMS, REAL_VR_END,
     STR_PARAMS, STR_VR, Start, VR_DISTANCE, VR_PATCHES, VR_PROFILE_UPDATES, VR_SPEED, VR_STATUS,
-    Var, VarType, Variability, WEAR_POINTS, WHEEL_OUTPUTS, WHEEL_WEAR_OUTPUTS, WHEELSET_OUTPUTS,
-    WearArray, array_vr, patch_vr, variables, wheel_vr,
+    Var, VarType, WEAR_POINTS, WHEEL_OUTPUTS, WHEEL_WEAR_OUTPUTS, WHEELSET_OUTPUTS, WearArray,
+    array_vr, patch_vr, variables, wheel_vr,
 };
 use crate::boundary::variables::{DISTANCE_RANGE, WEAR_DEPTH_RANGE};
 use crate::model::{STATUS_CLAMPED, STATUS_NOT_CONVERGED};
@@ -46,7 +46,9 @@ use crate::wear::{WearGeometry, WearState};
 
 mod derivatives;
 mod model_exchange;
+mod values;
 pub use model_exchange::EventInfo;
+pub use values::{IntValue, Wants, fmi3_array, is_array_element};
 
 /// fmi2Status.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
@@ -358,16 +360,6 @@ fn array_slots(index: &Index) -> [[usize; 6]; 2] {
             first
         })
     })
-}
-
-/// What a getter's value references ask for: outputs (the model must be evaluated at the current
-/// inputs) or calculated parameters (the model must be built from the parameters).
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
-pub struct Wants {
-    /// An output among them.
-    pub output: bool,
-    /// A calculated parameter among them.
-    pub calculated: bool,
 }
 
 /// An FMU instance.
@@ -1158,80 +1150,6 @@ impl Instance {
         }
     }
 
-    fn var_for(&self, func: Call, vr: u32, want: &str) -> Result<&Var, Status> {
-        let ix = match want {
-            "Real" => (vr < REAL_VR_END).then(|| self.index.real[vr as usize]),
-            "Integer" => (INT_VR.0..INT_VR.1)
-                .contains(&vr)
-                .then(|| self.index.int[(vr - INT_VR.0) as usize]),
-            "String" => (STR_VR.0..STR_VR.1)
-                .contains(&vr)
-                .then(|| self.index.string[(vr - STR_VR.0) as usize]),
-            _ => None,
-        };
-        match ix {
-            Some(i) if i != NONE => Ok(&self.vars[i as usize]),
-            _ => Err(self.error(
-                func,
-                &format!("value reference {vr} is not a variable of type {want} of this FMU"),
-            )),
-        }
-    }
-
-    fn check_settable(&self, func: Call, v: &Var) -> Result<(), Status> {
-        let ok = match v.causality {
-            Causality::Input => true,
-            Causality::Parameter => match self.v.state {
-                State::Instantiated | State::InitializationMode => true,
-                // a tunable parameter changes at an event in model exchange
-                State::ContinuousTimeMode => false,
-                _ => v.variability != Variability::Fixed,
-            },
-            _ => false,
-        };
-        if ok {
-            return Ok(());
-        }
-        let why = match v.causality {
-            Causality::Parameter if v.variability != Variability::Fixed => {
-                "a tunable parameter is set in event mode (model exchange), not in continuous-time mode".to_string()
-            }
-            Causality::Parameter => format!(
-                "it is a fixed parameter, which can be set only before {}",
-                self.name(Call::ExitInitializationMode)
-            ),
-            Causality::Output => "it is an output".to_string(),
-            Causality::CalculatedParameter => {
-                "it is a calculated parameter, computed from the parameters".to_string()
-            }
-            _ => "it is a constant".to_string(),
-        };
-        Err(self.error(
-            func,
-            &format!(
-                "variable {} (value reference {}) cannot be set in state {}: {why}",
-                v.name,
-                v.vr,
-                self.state_name()
-            ),
-        ))
-    }
-
-    fn mark_set(&mut self, causality: Causality) {
-        match causality {
-            Causality::Parameter => {
-                self.params_dirty = true;
-                self.v.dirty = true;
-                self.v.tracker = Tracker::default();
-                self.v.tracker_accepted = Tracker::default();
-                self.v.guess = None;
-                self.v.stage_guess = None;
-                self.clear_wear();
-            }
-            _ => self.v.dirty = true,
-        }
-    }
-
     /// The status of the current outputs: `Warning` while they are those of a quasi-static solve
     /// that did not converge (status bit 4; the warning with the miss was logged when the solve
     /// was made), else `Ok`. Every getter of an output and every step on them returns it.
@@ -1241,193 +1159,6 @@ impl Instance {
         } else {
             Status::Ok
         }
-    }
-
-    /// Before a getter: bring the outputs up to date with the inputs (direct feedthrough) if
-    /// any requested variable is an output.
-    fn refresh(
-        &mut self,
-        func: Call,
-        wants_output: bool,
-        wants_calculated: bool,
-    ) -> Result<Status, Status> {
-        let live = matches!(
-            self.v.state,
-            State::InitializationMode
-                | State::StepComplete
-                | State::EventMode
-                | State::ContinuousTimeMode
-        );
-        // the outputs are evaluated again only when an input or parameter was set since they were
-        // made: a restored state's outputs belong to its inputs, even in an instance whose model
-        // is still to be built (fmusim's restart), and an evaluation from the state's warm start
-        // need not repeat them bit for bit
-        if wants_output && live && self.v.dirty {
-            return self.evaluate(func);
-        }
-        if wants_output && live {
-            // outputs of an evaluation whose solve did not converge (warned when it was made)
-            return Ok(self.outputs_status());
-        }
-        // a calculated parameter (the wear grid) follows from the parameters alone: build the model
-        // (or report why it cannot be) before it is read
-        if wants_calculated && live && (self.params_dirty || self.evaluator.is_none()) {
-            self.ensure_model(func)?;
-        }
-        Ok(Status::Ok)
-    }
-
-    /// Before a getter of `ty`: the state allows it, every value reference is one of `ty`, and
-    /// the outputs are up to date if any is requested.
-    fn prepare_get(&mut self, func: Call, vrs: &[u32], ty: &str) -> Result<Status, Status> {
-        if !self.allowed(func) {
-            return Err(Status::Error);
-        }
-        let (mut wants, mut calc) = (false, false);
-        for &vr in vrs {
-            let c = self.var_for(func, vr, ty)?.causality;
-            wants |= c == Causality::Output;
-            calc |= c == Causality::CalculatedParameter;
-        }
-        self.refresh(func, wants, calc)
-    }
-
-    /// fmi2GetReal.
-    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Status {
-        let status = match self.prepare_get(Call::GetFloat64, vrs, "Real") {
-            Ok(s) => s,
-            Err(s) => return s,
-        };
-        for (o, &vr) in out.iter_mut().zip(vrs) {
-            *o = self.v.reals[self.index.slot(vr)];
-        }
-        status
-    }
-
-    /// fmi2GetInteger (Integers and Enumerations).
-    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Status {
-        let status = match self.prepare_get(Call::GetInt32, vrs, "Integer") {
-            Ok(s) => s,
-            Err(s) => return s,
-        };
-        for (o, &vr) in out.iter_mut().zip(vrs) {
-            *o = self.v.ints[(vr - INT_VR.0) as usize];
-        }
-        status
-    }
-
-    /// fmi2GetString: pointers valid until the value is set again or the instance is freed.
-    pub fn get_string(&mut self, vrs: &[u32], out: &mut [*const c_char]) -> Status {
-        const F: Call = Call::GetString;
-        if !self.allowed(F) {
-            return Status::Error;
-        }
-        for &vr in vrs {
-            if let Err(s) = self.var_for(F, vr, "String") {
-                return s;
-            }
-        }
-        for (o, &vr) in out.iter_mut().zip(vrs) {
-            *o = self.v.strings[(vr - STR_VR.0) as usize].as_ptr();
-        }
-        Status::Ok
-    }
-
-    /// fmi2SetReal.
-    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Status {
-        const F: Call = Call::SetFloat64;
-        if !self.allowed(F) {
-            return Status::Error;
-        }
-        for &vr in vrs {
-            let v = match self.var_for(F, vr, "Real") {
-                Ok(v) => v,
-                Err(s) => return s,
-            };
-            if let Err(s) = self.check_settable(F, v) {
-                return s;
-            }
-        }
-        for (&vr, &x) in vrs.iter().zip(values) {
-            let k = self.index.slot(vr);
-            let c = self.vars[k].causality;
-            if self.v.reals[k].to_bits() != x.to_bits() {
-                self.v.reals[k] = x;
-                self.mark_set(c);
-            }
-        }
-        Status::Ok
-    }
-
-    /// fmi2SetInteger (Integers and Enumerations; an Enumeration value is checked here).
-    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Status {
-        const F: Call = Call::SetInt32;
-        if !self.allowed(F) {
-            return Status::Error;
-        }
-        for (&vr, &x) in vrs.iter().zip(values) {
-            let v = match self.var_for(F, vr, "Integer") {
-                Ok(v) => v,
-                Err(s) => return s,
-            };
-            if let Err(s) = self.check_settable(F, v) {
-                return s;
-            }
-            if let Some(d) = INT_PARAMS.iter().find(|d| d.vr == vr) {
-                let mut p = Parameters::default();
-                if !(d.set)(&mut p, x) {
-                    let list = match d.kind {
-                        Some(k) => {
-                            let (_, _, items) = k.describe();
-                            let v: Vec<String> = items
-                                .iter()
-                                .enumerate()
-                                .map(|(i, it)| format!("{} = {}", i + 1, it.0))
-                                .collect();
-                            v.join(", ")
-                        }
-                        None => String::new(),
-                    };
-                    return self.error(
-                        F,
-                        &format!("{} = {x} is not one of its items ({list})", d.name),
-                    );
-                }
-            }
-        }
-        for (&vr, &x) in vrs.iter().zip(values) {
-            let c = self.vars[self.index.int[(vr - INT_VR.0) as usize] as usize].causality;
-            self.v.ints[(vr - INT_VR.0) as usize] = x;
-            self.mark_set(c);
-        }
-        Status::Ok
-    }
-
-    /// fmi2SetString; `None` is a NULL pointer.
-    pub fn set_string(&mut self, vrs: &[u32], values: &[Option<&CStr>]) -> Status {
-        const F: Call = Call::SetString;
-        if !self.allowed(F) {
-            return Status::Error;
-        }
-        for (&vr, x) in vrs.iter().zip(values) {
-            let v = match self.var_for(F, vr, "String") {
-                Ok(v) => v,
-                Err(s) => return s,
-            };
-            if let Err(s) = self.check_settable(F, v) {
-                return s;
-            }
-            if x.is_none() {
-                return self.error(F, &format!("value for {} is a NULL pointer", v.name));
-            }
-        }
-        for (&vr, x) in vrs.iter().zip(values) {
-            if let Some(s) = x {
-                self.v.strings[(vr - STR_VR.0) as usize] = CString::from(*s);
-                self.mark_set(Causality::Parameter);
-            }
-        }
-        Status::Ok
     }
 
     /// fmi2DoStep: outputs at t + h for the inputs held over the step; `distance` += speed · h.
@@ -1548,195 +1279,6 @@ impl Instance {
         self.v.reals[self.index.slot(VR_DISTANCE)] = distance;
         self.accumulate_wear(speed, h);
         self.check_output_ranges(func)
-    }
-
-    /// FMI 3.0: the number of values the value references `vrs` of type `ty` hold (an array
-    /// its [`WEAR_POINTS`] elements, a scalar one); logs and fails on a value reference that is
-    /// not a variable of that type in the FMI 3.0 model description. Also tells whether an
-    /// output is among them.
-    pub fn fmi3_values(
-        &self,
-        func: impl Func,
-        vrs: &[u32],
-        ty: Fmi3Type,
-    ) -> Result<(usize, Wants), Status> {
-        let mut n = 0;
-        let mut output = Wants::default();
-        for &vr in vrs {
-            let found = match ty {
-                Fmi3Type::Float64 => match fmi3_array(vr) {
-                    Some((s, a)) => Some((self.arrays[s][a as usize], WEAR_POINTS)),
-                    None if vr < REAL_VR_END && !is_array_element(vr) => {
-                        let i = self.index.real[vr as usize];
-                        (i != NONE).then_some((i as usize, 1))
-                    }
-                    None => None,
-                },
-                Fmi3Type::Int32 | Fmi3Type::Int64 => {
-                    let i = (INT_VR.0..INT_VR.1)
-                        .contains(&vr)
-                        .then(|| self.index.int[(vr - INT_VR.0) as usize])
-                        .filter(|&i| i != NONE);
-                    i.filter(|&i| {
-                        matches!(
-                            (self.vars[i as usize].ty, ty),
-                            (VarType::Integer, Fmi3Type::Int32)
-                                | (VarType::Enumeration(_), Fmi3Type::Int64)
-                        )
-                    })
-                    .map(|i| (i as usize, 1))
-                }
-                Fmi3Type::String => (STR_VR.0..STR_VR.1)
-                    .contains(&vr)
-                    .then(|| self.index.string[(vr - STR_VR.0) as usize])
-                    .filter(|&i| i != NONE)
-                    .map(|i| (i as usize, 1)),
-                Fmi3Type::None => None,
-            };
-            match found {
-                Some((i, len)) => {
-                    n += len;
-                    output.output |= self.vars[i].causality == Causality::Output;
-                    output.calculated |= self.vars[i].causality == Causality::CalculatedParameter;
-                }
-                None if ty == Fmi3Type::None => {
-                    return Err(self.error(
-                        func,
-                        &format!("value reference {vr}: this FMU has no variable of this type"),
-                    ));
-                }
-                None => {
-                    return Err(self.error(
-                        func,
-                        &format!(
-                            "value reference {vr} is not a variable of type {} of this FMU",
-                            ty.name()
-                        ),
-                    ));
-                }
-            }
-        }
-        Ok((n, output))
-    }
-
-    /// FMI 3.0: check `nValues` against what the value references hold.
-    pub fn fmi3_count(
-        &self,
-        func: impl Func,
-        vrs: &[u32],
-        ty: Fmi3Type,
-        n_values: usize,
-    ) -> Result<Wants, Status> {
-        let (n, output) = self.fmi3_values(func, vrs, ty)?;
-        if n != n_values {
-            return Err(self.error(
-                func,
-                &format!(
-                    "nValues = {n_values}, but the {} value references hold {n} values (an array variable holds {WEAR_POINTS})",
-                    vrs.len()
-                ),
-            ));
-        }
-        Ok(output)
-    }
-
-    /// fmi3GetFloat64: scalars and whole arrays, `out.len()` the importer's `nValues`.
-    pub fn get_float64(&mut self, vrs: &[u32], out: &mut [f64]) -> Status {
-        const F: Call = Call::GetFloat64;
-        if !self.allowed(F) {
-            return Status::Error;
-        }
-        let wants = match self.fmi3_count(F, vrs, Fmi3Type::Float64, out.len()) {
-            Ok(o) => o,
-            Err(s) => return s,
-        };
-        let status = match self.refresh(F, wants.output, wants.calculated) {
-            Ok(s) => s,
-            Err(s) => return s,
-        };
-        let mut k = 0;
-        for &vr in vrs {
-            let (first, len) = match fmi3_array(vr) {
-                Some((s, a)) => (self.arrays[s][a as usize], WEAR_POINTS),
-                None => (self.index.slot(vr), 1),
-            };
-            out[k..k + len].copy_from_slice(&self.v.reals[first..first + len]);
-            k += len;
-        }
-        status
-    }
-
-    /// fmi3SetFloat64 (no array is settable: they are outputs and calculated parameters).
-    pub fn set_float64(&mut self, vrs: &[u32], values: &[f64]) -> Status {
-        const F: Call = Call::SetFloat64;
-        if !self.allowed(F) {
-            return Status::Error;
-        }
-        if let Err(s) = self.fmi3_count(F, vrs, Fmi3Type::Float64, values.len()) {
-            return s;
-        }
-        for &vr in vrs {
-            if let Some((s, a)) = fmi3_array(vr) {
-                let v = &self.vars[self.arrays[s][a as usize]];
-                let what = if v.causality == Causality::Output {
-                    "an output"
-                } else {
-                    "a calculated parameter"
-                };
-                let name = v.name.trim_end_matches("[1]").to_string();
-                return self.error(
-                    F,
-                    &format!(
-                        "array variable {name} (value reference {vr}) cannot be set: it is {what}"
-                    ),
-                );
-            }
-        }
-        self.set_real(vrs, values)
-    }
-
-    /// fmi3GetInt32 (the Integer variables) and fmi3GetInt64 (the Enumerations).
-    pub fn get_int(&mut self, vrs: &[u32], out: &mut [i64], ty: Fmi3Type) -> Status {
-        let f = ty.getter();
-        if !self.allowed(f) {
-            return Status::Error;
-        }
-        let wants = match self.fmi3_count(f, vrs, ty, out.len()) {
-            Ok(o) => o,
-            Err(s) => return s,
-        };
-        let status = match self.refresh(f, wants.output, wants.calculated) {
-            Ok(s) => s,
-            Err(s) => return s,
-        };
-        for (o, &vr) in out.iter_mut().zip(vrs) {
-            *o = self.v.ints[(vr - INT_VR.0) as usize] as i64;
-        }
-        status
-    }
-
-    /// fmi3SetInt32 and fmi3SetInt64: as fmi2SetInteger, after the type and count checks; a
-    /// value beyond the 32-bit range is refused like any value that is not an item.
-    pub fn set_int(&mut self, vrs: &[u32], values: &[i64], ty: Fmi3Type) -> Status {
-        let f = ty.setter();
-        if !self.allowed(f) {
-            return Status::Error;
-        }
-        if let Err(s) = self.fmi3_count(f, vrs, ty, values.len()) {
-            return s;
-        }
-        let mut narrow = Vec::with_capacity(values.len());
-        for (&vr, &x) in vrs.iter().zip(values) {
-            match i32::try_from(x) {
-                Ok(v) => narrow.push(v),
-                Err(_) => {
-                    let v = &self.vars[self.index.int[(vr - INT_VR.0) as usize] as usize];
-                    return self
-                        .error(f, &format!("{} = {x} lies outside its valid range", v.name));
-                }
-            }
-        }
-        self.set_integer(vrs, &narrow)
     }
 
     /// The FMU's time (s).
@@ -2103,65 +1645,7 @@ impl Instance {
     }
 }
 
-/// The FMI 3.0 variable types, for the type checks of the FMI 3.0 getters and setters.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Fmi3Type {
-    /// Float64: the Real variables, the wear arrays as whole arrays.
-    Float64,
-    /// Int32: the Integer variables.
-    Int32,
-    /// Int64: the Enumerations (FMI 3.0 reads and writes them as Int64).
-    Int64,
-    /// String.
-    String,
-    /// A type this FMU has no variable of (Float32, Int8 … UInt64, Boolean, Binary, Clock).
-    None,
-}
-
-impl Fmi3Type {
-    /// The type's name in messages.
-    pub fn name(self) -> &'static str {
-        match self {
-            Fmi3Type::Float64 => "Float64",
-            Fmi3Type::Int32 => "Int32",
-            Fmi3Type::Int64 => "Int64 (an Enumeration)",
-            Fmi3Type::String => "String",
-            Fmi3Type::None => "(none)",
-        }
-    }
-    fn getter(self) -> Call {
-        match self {
-            Fmi3Type::Int64 => Call::GetInt64,
-            _ => Call::GetInt32,
-        }
-    }
-    fn setter(self) -> Call {
-        match self {
-            Fmi3Type::Int64 => Call::SetInt64,
-            _ => Call::SetInt32,
-        }
-    }
-}
-
-/// The FMI 3.0 array variable a value reference names: wheel s and array a. In FMI 3.0 an array
-/// is one variable with the value reference of its (unused) element 0 in the FMI 2.0 block,
-/// `10000 + 10000·s + 1000·a`.
-pub fn fmi3_array(vr: u32) -> Option<(usize, u32)> {
-    if !(10000..REAL_VR_END).contains(&vr) || vr % 1000 != 0 {
-        return None;
-    }
-    let s = (vr / 10000 - 1) as usize;
-    let a = (vr % 10000) / 1000;
-    (s < 2 && (a as usize) < WearArray::ALL.len()).then_some((s, a))
-}
-
-/// Whether `vr` is an element of an array (FMI 2.0's scalar `S.wearDepth[i]`), not a variable
-/// of the FMI 3.0 description.
-pub fn is_array_element(vr: u32) -> bool {
-    (10000..REAL_VR_END).contains(&vr) && vr % 1000 != 0
-}
-
-/// The name part of a worn profile: "update k after d m".
+/// Reads a serialised state.
 struct Reader<'a> {
     b: &'a [u8],
     at: usize,

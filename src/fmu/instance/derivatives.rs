@@ -23,9 +23,9 @@
 //! derivatives are 0.
 #![deny(unsafe_code)]
 
-use super::{Instance, Status};
+use super::{Instance, Status, Wants};
 use crate::boundary::variables::{Causality, INPUTS, InputDef};
-use crate::fmu::adapter::Call;
+use crate::fmu::adapter::{Call, ValueType, View};
 use crate::model::STATUS_NOT_CONVERGED;
 
 /// The absolute difference step of an input with `unit` (see the module docs).
@@ -80,10 +80,12 @@ impl Instance {
                 }
             }
         }
+        // the unknowns are the table's Real outputs, by their value references in the table
+        // (whatever the adapter's description calls a variable)
         for &vr in unknowns {
-            let c = match self.var_for(func, vr, "Real") {
-                Ok(v) => v.causality,
-                Err(s) => return s,
+            let c = match self.find(&View::TABLE, vr, ValueType::Float64) {
+                Some((i, _)) => self.vars[i].causality,
+                None => return self.not_of_type(func, &View::TABLE, vr, ValueType::Float64),
             };
             if c != Causality::Output {
                 return self.error(
@@ -92,7 +94,11 @@ impl Instance {
                 );
             }
         }
-        let mut status = match self.refresh(func, true, false) {
+        let outputs = Wants {
+            output: true,
+            calculated: false,
+        };
+        let mut status = match self.refresh(func, outputs) {
             Ok(s) => s,
             Err(s) => return s,
         };
