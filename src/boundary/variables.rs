@@ -173,7 +173,7 @@ pub struct Var {
 }
 
 /// What a parameter acts on: which unknowns depend on it initially (the ModelStructure's
-/// InitialUnknowns, [`crate::fmu::description::Dependencies`]).
+/// InitialUnknowns, `crate::fmu::description::Dependencies`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Acts {
     /// The contact: every evaluated output.

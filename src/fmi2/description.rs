@@ -6,7 +6,7 @@
 //! The GUID is the token of the description's text with the GUID left out
 //! ([`crate::fmu::description`], "Token"): it changes when, and only when, the description does.
 //! It is computed once per process ([`guid`]). The ModelStructure lists the dependencies of
-//! [`Dependencies`] by index.
+//! `Dependencies` by index.
 #![deny(unsafe_code)]
 
 use std::fmt::Write;

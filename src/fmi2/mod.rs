@@ -3,8 +3,8 @@
 //!
 //! | module | holds |
 //! |---|---|
-//! | [`adapter`] | what its instances get: the GUID, the `fmi2*` names of the instance's operations, the names of the states |
-//! | [`description`] | `modelDescription.xml`, the GUID, the log categories, the HTML and Markdown variable lists |
+//! | [`adapter`] | what its instances get: the GUID, the `fmi2*` names of the instance's operations and the states each is allowed in, the names of the states, the variables as the table has them |
+//! | [`description`] | `modelDescription.xml`, the GUID, the HTML and Markdown variable lists |
 //! | [`uri`] | the resource location (`file:` URIs in every spelling) |
 //! | [`types`], [`export`] | the C types and the exported `fmi2*` functions (the only `unsafe` here) |
 //!

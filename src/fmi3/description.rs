@@ -3,7 +3,7 @@
 //! range; each wear array (201 scalars `left.wearDepth[1]` … in FMI 2.0) is one `Float64`
 //! variable `left.wearDepth` with `<Dimension start="201"/>` and the value reference of its
 //! (unused) element 0, `10000 + 10000·s + 1000·a`. The ModelStructure has the same dependencies
-//! as FMI 2.0's ([`crate::fmu::description::Dependencies`]), by value reference.
+//! as FMI 2.0's (`crate::fmu::description::Dependencies`), by value reference.
 //!
 //! The instantiation token is the token of the text with the token left out
 //! ([`crate::fmu::description`], "Token"), as the FMI 2.0 GUID: it changes exactly when the

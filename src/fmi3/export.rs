@@ -2,13 +2,15 @@
 //! co-simulation, model exchange, scheduled execution) and no other `fmi3`-prefixed symbol. The
 //! names do not collide with the `fmi2*` ones, so the one library serves both FMUs.
 //!
-//! Co-simulation runs the same [`Instance`] as FMI 2.0 (its messages name the FMI 3.0 functions);
-//! what FMI 3.0 adds is checked here: `nValues` on every get and set (an array variable holds
-//! [`WEAR_POINTS`](crate::boundary::variables::WEAR_POINTS) values), the instantiation token, a NULL `resourcePath` (no resource folder),
-//! a NULL `instanceEnvironment` (handed back as it is) and a NULL `logMessage` (errors and
-//! warnings then go to stderr, debug messages nowhere). Model exchange, scheduled execution,
-//! model exchange runs on the same instance (`fmi3InstantiateModelExchange`; no continuous
-//! states, profile updates as events), and the directional derivatives are the instance's.
+//! Co-simulation and model exchange run the same [`Instance`] as FMI 2.0, with this standard's
+//! adapter ([`super::adapter`]: its messages name the FMI 3.0 functions; `nValues` on every get
+//! and set is the instance's count, an array variable holding
+//! [`WEAR_POINTS`](crate::boundary::variables::WEAR_POINTS) values). Checked here: the
+//! instantiation token, a NULL `resourcePath` (no resource folder), a NULL
+//! `instanceEnvironment` (handed back as it is) and a NULL `logMessage` (errors and warnings then
+//! go to stderr, debug messages nowhere). Model exchange (`fmi3InstantiateModelExchange`) has no
+//! continuous states and makes profile updates as events; the directional derivatives are the
+//! instance's.
 //! Scheduled execution, event mode in co-simulation, clocks, configuration mode, adjoint
 //! derivatives and dependencies are not supported: those functions log and return fmi3Error (the
 //! instantiation function returns NULL).

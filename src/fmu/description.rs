@@ -8,8 +8,8 @@
 //!
 //! # Token
 //! The GUID (FMI 2.0) and the instantiation token (FMI 3.0) are the 128-bit FNV-1a hash of the
-//! description's text with the token left out ([`TOKEN_SLOT`]), written as `{8-4-4-4-12}` hex
-//! digits ([`token_of`]): a token changes when, and only when, its description does (a new
+//! description's text with the token left out (`TOKEN_SLOT`), written as `{8-4-4-4-12}` hex
+//! digits (`token_of`): a token changes when, and only when, its description does (a new
 //! variable, unit, start value, description text, or crate version). There is no generation time
 //! stamp in a description, so two builds of the same source give the same file.
 //!

@@ -1,29 +1,35 @@
-//! One FMU instance: its state machine, its variable values, the model it evaluates, the patch
-//! tracking, the wear accumulation and profile update ([`super::wear`]) and the FMU state
-//! (get/set/serialise). Safe Rust: the C functions of [`crate::fmi2::export`] turn pointers into slices
-//! and call these methods.
+//! One FMU instance, the same under both standards: its state machine, its variable values (the
+//! value API, `instance/values.rs`), the model it evaluates, the patch tracking, the wear accumulation
+//! and profile update ([`crate::wear::accumulate`]) and the FMU state (get/set/serialise). The
+//! interface (co-simulation or model exchange, [`Interface`]) is a property of the instance,
+//! chosen at instantiation. Safe Rust: the C functions of each adapter's `export` turn pointers
+//! into slices and call these methods; everything a standard decides — the function and state
+//! names of the messages, the states each call is allowed in, what its model description calls
+//! a variable — comes from the instance's [`Adapter`].
 //!
 //! # Per step
-//! `fmi2DoStep` evaluates the model if an input or parameter changed, adds `speed·h` to
-//! `distance`, adds each wheel's wear (depth per revolution × |ω|·h/2π × wearScale) and writes
-//! the wear outputs where the depth changed, then applies a profile update if one is due. Nothing
-//! of it allocates but the profile update.
+//! A co-simulation step (`DoStep`) evaluates the model if an input or parameter changed, adds
+//! `speed·h` to `distance`, adds each wheel's wear (depth per revolution × |ω|·h/2π × wearScale)
+//! and writes the wear outputs where the depth changed, then applies a profile update if one is
+//! due. Nothing of it allocates but the profile update.
 //!
-//! # State machine (FMI 2.0 co-simulation)
+//! # State machine (co-simulation)
+//! By [`Call`]; FMI 3.0 sets up the experiment in `fmi3EnterInitializationMode` and calls
+//! StepComplete Step Mode.
 //! ```text
-//!  fmi2Instantiate ─► Instantiated ──fmi2EnterInitializationMode──► InitializationMode
-//!                        ▲   (fmi2SetupExperiment)                       │ fmi2ExitInitializationMode
-//!                        │                                               ▼
-//!                  fmi2Reset ◄──────────── Terminated ◄─fmi2Terminate── StepComplete ◄─┐ fmi2DoStep
-//!                  (from every state)                                       │ └──────────┘
-//!                                                          an evaluation fails ▼
-//!                                                                         Error
+//!  Instantiate ─► Instantiated ──EnterInitializationMode──► InitializationMode
+//!                    ▲   (SetupExperiment)                       │ ExitInitializationMode
+//!                    │                                           ▼
+//!                  Reset ◄──────────── Terminated ◄─Terminate── StepComplete ◄─┐ DoStep
+//!                  (from every state)                               │ └──────┘
+//!                                                  an evaluation fails ▼
+//!                                                                   Error
 //! ```
-//! A call not allowed in the current state returns fmi2Error, logs the function and the state,
-//! and leaves the instance unchanged. A call with bad arguments (unknown value reference, a
-//! value of the wrong kind) likewise. A failed evaluation (a refused input, a derailed wheelset)
-//! or a refused parameter set moves the instance to Error; from there fmi2Reset,
-//! fmi2SetFMUstate or fmi2FreeInstance go on.
+//! A call not allowed in the current state ([`Adapter::allowed`]) returns `Error`, logs the
+//! function and the state, and leaves the instance unchanged. A call with bad arguments (unknown
+//! value reference, a value of the wrong kind) likewise. A failed evaluation (a refused input, a
+//! derailed wheelset) or a refused parameter set moves the instance to Error; from there Reset,
+//! SetFMUState or freeing the instance go on.
 #![deny(unsafe_code)]
 
 use std::ffi::CString;
@@ -50,39 +56,39 @@ mod values;
 pub use model_exchange::EventInfo;
 pub use values::{IntValue, Wants, fmi3_array, is_array_element};
 
-/// fmi2Status.
+/// A call's status: the values of fmi2Status and fmi3Status, which are the same.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
 #[repr(i32)]
 pub enum Status {
-    /// fmi2OK.
+    /// OK.
     Ok = 0,
-    /// fmi2Warning.
+    /// Warning.
     Warning = 1,
-    /// fmi2Discard.
+    /// Discard.
     Discard = 2,
-    /// fmi2Error.
+    /// Error.
     Error = 3,
-    /// fmi2Fatal.
+    /// Fatal.
     Fatal = 4,
 }
 
 /// The instance's state.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum State {
-    /// After fmi2Instantiate or fmi2Reset.
+    /// After instantiation or Reset.
     Instantiated,
-    /// Between fmi2EnterInitializationMode and fmi2ExitInitializationMode.
+    /// Between EnterInitializationMode and ExitInitializationMode.
     InitializationMode,
-    /// Initialised; ready for fmi2DoStep.
+    /// Co-simulation, initialised: ready for DoStep (FMI 3.0's Step Mode).
     StepComplete,
-    /// After fmi2Terminate.
+    /// After Terminate.
     Terminated,
     /// After an error: only getters, reset, set-state and free.
     Error,
-    /// Model exchange: after fmi2ExitInitializationMode, fmi2EnterEventMode or a completed step
-    /// that asked for an event (a profile update is made here, in fmi2NewDiscreteStates).
+    /// Model exchange: after ExitInitializationMode, EnterEventMode or a completed step that
+    /// asked for an event (a profile update is made here, in UpdateDiscreteStates).
     EventMode,
-    /// Model exchange: between fmi2EnterContinuousTimeMode and the next event; the integrator's
+    /// Model exchange: between EnterContinuousTimeMode and the next event; the integrator's
     /// stages set time and inputs, and read the outputs.
     ContinuousTimeMode,
 }
@@ -90,9 +96,9 @@ pub enum State {
 /// The interface an instance serves, fixed at instantiation: one library, one variable table.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Interface {
-    /// Co-simulation: fmi2DoStep.
+    /// Co-simulation: DoStep.
     CoSimulation,
-    /// Model exchange: the importer's integrator, fmi2SetTime, fmi2CompletedIntegratorStep, events.
+    /// Model exchange: the importer's integrator, SetTime, CompletedIntegratorStep, events.
     ModelExchange,
 }
 
@@ -272,7 +278,7 @@ pub struct Snapshot {
     /// Model exchange: the time up to which the wear and distance are accumulated (the last
     /// completed integrator step or event); co-simulation: the time.
     step_start: f64,
-    /// Model exchange: the completed step before that (fmi2SetTime may go back to it).
+    /// Model exchange: the completed step before that (SetTime may go back to it).
     prev_step_start: f64,
     /// Model exchange: the patch tracking of the last accepted point; in continuous-time mode
     /// every evaluation numbers its patches from it (as `guess` for the warm start).
@@ -383,7 +389,7 @@ pub struct Instance {
     wear_geo: Option<WearGeometry>,
     params_dirty: bool,
     /// The evaluator's wheels may not be those the wear state's profile updates made (after
-    /// fmi2SetFMUstate or fmi2Reset): set them before the next evaluation.
+    /// SetFMUState or Reset): set them before the next evaluation.
     wheels_dirty: bool,
     /// [`array_slots`].
     arrays: [[usize; 6]; 2],
@@ -394,7 +400,7 @@ pub struct Instance {
     v: Snapshot,
 }
 
-/// What went wrong in fmi2Instantiate.
+/// What went wrong in instantiation.
 pub type InstantiateError = String;
 
 impl Instance {
@@ -625,7 +631,7 @@ impl Instance {
         );
     }
 
-    /// fmi2SetDebugLogging.
+    /// SetDebugLogging: the debug categories on or off, all of them or those named.
     pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Status {
         const F: Call = Call::SetDebugLogging;
         if !self.allowed(F) {
@@ -660,7 +666,7 @@ impl Instance {
         Status::Ok
     }
 
-    /// fmi2SetupExperiment.
+    /// SetupExperiment: the start and stop time.
     pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Status {
         const F: Call = Call::SetupExperiment;
         if !self.allowed(F) {
@@ -682,7 +688,7 @@ impl Instance {
         Status::Ok
     }
 
-    /// fmi2EnterInitializationMode.
+    /// EnterInitializationMode.
     pub fn enter_initialization_mode(&mut self) -> Status {
         if !self.allowed(Call::EnterInitializationMode) {
             return Status::Error;
@@ -692,7 +698,7 @@ impl Instance {
         Status::Ok
     }
 
-    /// fmi2ExitInitializationMode: build the model from the parameters and evaluate the outputs at
+    /// ExitInitializationMode: build the model from the parameters and evaluate the outputs at
     /// the start time.
     pub fn exit_initialization_mode(&mut self) -> Status {
         const F: Call = Call::ExitInitializationMode;
@@ -715,7 +721,7 @@ impl Instance {
         status
     }
 
-    /// fmi2Terminate.
+    /// Terminate.
     pub fn terminate(&mut self) -> Status {
         const F: Call = Call::Terminate;
         if !self.allowed(F) {
@@ -731,7 +737,7 @@ impl Instance {
         Status::Ok
     }
 
-    /// fmi2Reset: back to Instantiated with the start values (the model is kept if the
+    /// Reset: back to Instantiated with the start values (the model is kept if the
     /// parameters come back the same).
     pub fn reset(&mut self) -> Status {
         if !self.allowed(Call::Reset) {
@@ -1161,7 +1167,7 @@ impl Instance {
         }
     }
 
-    /// fmi2DoStep: outputs at t + h for the inputs held over the step; `distance` += speed · h.
+    /// DoStep: outputs at t + h for the inputs held over the step; `distance` += speed · h.
     pub fn do_step(&mut self, t: f64, h: f64) -> Status {
         const F: Call = Call::DoStep;
         if self.interface == Interface::ModelExchange {
@@ -1286,7 +1292,7 @@ impl Instance {
         self.v.time
     }
 
-    /// fmi2GetFMUstate.
+    /// GetFMUState: a copy of the instance's state.
     pub fn get_state(&self) -> Result<Snapshot, Status> {
         if !self.allowed(Call::GetFMUState) {
             return Err(Status::Error);
@@ -1294,7 +1300,7 @@ impl Instance {
         Ok(self.v.clone())
     }
 
-    /// fmi2GetFMUstate into an existing snapshot.
+    /// GetFMUState into an existing snapshot.
     pub fn get_state_into(&self, s: &mut Snapshot) -> Status {
         if !self.allowed(Call::GetFMUState) {
             return Status::Error;
@@ -1303,7 +1309,7 @@ impl Instance {
         Status::Ok
     }
 
-    /// fmi2SetFMUstate.
+    /// SetFMUState.
     pub fn set_state(&mut self, s: &Snapshot) -> Status {
         if !self.allowed(Call::SetFMUState) {
             return Status::Error;
@@ -1326,7 +1332,7 @@ impl Instance {
         Status::Ok
     }
 
-    /// fmi2SerializeFMUstate's bytes.
+    /// SerializeFMUState's bytes.
     pub fn serialize(&self, s: &Snapshot) -> Vec<u8> {
         let mut b = Vec::with_capacity(4096);
         b.extend_from_slice(STATE_MAGIC);
@@ -1398,8 +1404,8 @@ impl Instance {
     /// Every value of a saved state within its range: each Real and Integer variable within its
     /// declared min/max (finite where none is declared), the times, the warm start and the patch
     /// tracker finite, the wear depths within [0, 1 m] and the rates ≥ 0, the distances within
-    /// the range of `distance`. A state that fails is refused (fmi2DeSerializeFMUstate,
-    /// fmi2SetFMUstate): restored, it would give outputs outside their ranges with fmi2OK.
+    /// the range of `distance`. A state that fails is refused (DeserializeFMUState,
+    /// SetFMUState): restored, it would give outputs outside their ranges with status OK.
     pub fn validate(&self, s: &Snapshot) -> Result<(), String> {
         let finite = |what: &dyn std::fmt::Display, x: f64| in_range(what, x, -f64::MAX, f64::MAX);
         finite(&"time", s.time)?;
@@ -1506,7 +1512,7 @@ impl Instance {
         Ok(())
     }
 
-    /// fmi2DeSerializeFMUstate: a snapshot from bytes; the message says what is wrong.
+    /// DeserializeFMUState: a snapshot from bytes; the message says what is wrong.
     pub fn deserialize(&self, bytes: &[u8]) -> Result<Snapshot, String> {
         let mut r = Reader { b: bytes, at: 0 };
         if r.take(8)? != STATE_MAGIC {
@@ -1639,7 +1645,8 @@ impl Instance {
         Ok(s)
     }
 
-    /// fmi2GetRealStatus(fmi2LastSuccessfulTime).
+    /// The time of the last successful step (FMI 2.0's fmi2LastSuccessfulTime, FMI 3.0's
+    /// `lastSuccessfulTime` of fmi3DoStep).
     pub fn last_successful_time(&self) -> f64 {
         self.v.time
     }

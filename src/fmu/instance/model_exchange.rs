@@ -1,4 +1,5 @@
-//! Model exchange on the one instance (FMI 2.0 and FMI 3.0 adapters call these).
+//! Model exchange on the one instance (the FMI 2.0 and FMI 3.0 adapters call these; the calls
+//! are named here by their [`Call`]).
 //!
 //! # The contact as a force element
 //! The contact forces are algebraic in the kinematic inputs: the FMU has no continuous states
@@ -7,7 +8,7 @@
 //! feedthrough), exactly as a co-simulation instance evaluates them at a communication point.
 //!
 //! # Wear and distance: at completed integrator steps
-//! They accumulate in `fmi2CompletedIntegratorStep`, over the step from the last completed one,
+//! They accumulate in CompletedIntegratorStep, over the step from the last completed one,
 //! at the step's end point (the inputs the importer set last, which an integrator sets to the
 //! accepted solution): `distance += V·Δt` and depth += δ_rev·|ω|·Δt/2π·wearScale. That is the
 //! right-point rule of the co-simulation step's left-point rule (which uses the inputs held over
@@ -19,9 +20,9 @@
 //!
 //! # Profile updates: events
 //! When a completed step makes a profile update due (`profileUpdate`, by distance or depth),
-//! `fmi2CompletedIntegratorStep` asks for event mode (`enterEventMode = fmi2True`);
-//! `fmi2NewDiscreteStates` (FMI 3.0: `fmi3UpdateDiscreteStates`) makes the update, and the outputs
-//! jump to those of the worn wheels. An importer that ignores the request gets the update at its
+//! CompletedIntegratorStep asks for event mode (`enterEventMode = true`); UpdateDiscreteStates
+//! (`fmi2NewDiscreteStates`, `fmi3UpdateDiscreteStates`) makes the update, and the outputs jump
+//! to those of the worn wheels. An importer that ignores the request gets the update at its
 //! next event.
 #![deny(unsafe_code)]
 
@@ -50,8 +51,8 @@ impl Instance {
         self.interface
     }
 
-    /// A model-exchange function on this instance: logs and refuses if it is a co-simulation one
-    /// or the state does not allow `func`.
+    /// A model-exchange function of the adapter's own on this instance: logs and refuses if it
+    /// is a co-simulation one or the state is not one of `mask`.
     pub fn model_exchange_in(&self, func: impl Func, mask: u8) -> bool {
         if self.interface != Interface::ModelExchange {
             self.error(
@@ -69,7 +70,7 @@ impl Instance {
         self.model_exchange_in(call, (self.adapter.allowed)(call))
     }
 
-    /// fmi2SetTime: the time of the next evaluations: not before the completed step before the
+    /// SetTime: the time of the next evaluations: not before the completed step before the
     /// last one (FMI 2.0 §3.2.3, FMI 3.0 `fmi3SetTime`: an integrator may go back within its last
     /// step), to a round-off of 1e-9 relative.
     pub fn set_time(&mut self, t: f64) -> Status {
@@ -93,7 +94,7 @@ impl Instance {
         Status::Ok
     }
 
-    /// fmi2EnterEventMode: the wear and distance accumulated up to the event's time.
+    /// EnterEventMode: the wear and distance accumulated up to the event's time.
     pub fn enter_event_mode(&mut self) -> Status {
         const F: Call = Call::EnterEventMode;
         if !self.model_exchange(F) {
@@ -108,7 +109,7 @@ impl Instance {
         self.outputs_status()
     }
 
-    /// fmi2NewDiscreteStates: a pending profile update is made (the outputs are those of the
+    /// UpdateDiscreteStates: a pending profile update is made (the outputs are those of the
     /// worn wheels from the next getter on).
     pub fn new_discrete_states(&mut self) -> Result<EventInfo, Status> {
         const F: Call = Call::UpdateDiscreteStates;
@@ -123,7 +124,7 @@ impl Instance {
         Ok(EventInfo::default())
     }
 
-    /// fmi2EnterContinuousTimeMode.
+    /// EnterContinuousTimeMode.
     pub fn enter_continuous_time_mode(&mut self) -> Status {
         const F: Call = Call::EnterContinuousTimeMode;
         if !self.model_exchange(F) {
@@ -133,7 +134,7 @@ impl Instance {
         Status::Ok
     }
 
-    /// fmi2CompletedIntegratorStep: the wear and distance of the step accumulated at its end
+    /// CompletedIntegratorStep: the wear and distance of the step accumulated at its end
     /// point; `Ok(true)` asks for event mode (a profile update is due).
     pub fn completed_integrator_step(&mut self) -> Result<(Status, bool), Status> {
         const F: Call = Call::CompletedIntegratorStep;
@@ -164,7 +165,8 @@ impl Instance {
         Ok(status)
     }
 
-    /// The continuous-state functions with nx = 0: fmi2OK for an empty array, else an error.
+    /// The continuous-state functions with nx = 0 (the adapter's own, in the states `mask`): `Ok`
+    /// for an empty array, else an error.
     pub fn no_continuous_states(&self, func: impl Func, mask: u8, n: usize, what: &str) -> Status {
         if !self.model_exchange_in(func, mask) {
             return Status::Error;
