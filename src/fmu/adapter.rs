@@ -1,9 +1,10 @@
 //! What a standard's adapter gives the neutral instance: the instance's operations ([`Call`])
 //! and, per standard ([`Adapter`]), the function name of each, the states each is allowed in
-//! (sets of [`allowed`](super::instance::allowed) bits), the names of the states, and the
-//! token its model description carries. The instance writes every message through these, so a
-//! message names the functions and states of the standard the importer calls; no text is
-//! translated afterwards.
+//! (sets of [`allowed`](super::instance::allowed) bits), the names of the states, what its
+//! model description calls a variable ([`View`], the terms of the value API's lookup), and the
+//! token its model description carries. The instance writes every message and checks every
+//! state through these, so a message names the functions and states of the standard the
+//! importer calls; no text is translated afterwards.
 #![deny(unsafe_code)]
 
 use super::instance::{Interface, State};
