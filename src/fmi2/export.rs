@@ -14,10 +14,11 @@ use std::ffi::{CStr, CString, c_char, c_int};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::ptr;
 
-use super::description::LOG_ERROR;
 use super::types::*;
+use crate::fmu::adapter::Call;
 use crate::fmu::fmu_state;
 use crate::fmu::instance::{Instance, Interface, LogFn, State, Status, allowed};
+use crate::fmu::log::LOG_ERROR;
 use crate::handle;
 
 /// The registry tag of FMI 2.0 instances (crate::handle).
@@ -26,7 +27,6 @@ const TAG: u64 = 0x5752_5746_4d55_3230; // "WRWFMU20"
 const STATE_KIND: fmu_state::Kind = fmu_state::Kind {
     tag: 0x5752_5753_5441_5445, // "WRWSTATE"
     label: "FMUstate",
-    size_fn: "fmi2SerializedFMUstateSize",
 };
 
 pub use crate::handle::panic_text;
@@ -65,7 +65,7 @@ unsafe fn call(
 
 pub(crate) use crate::handle::{slice, slice_mut, text};
 
-pub(crate) fn null_arg(inst: &Instance, func: &str, what: &str) -> Status {
+pub(crate) fn null_arg(inst: &Instance, func: &'static str, what: &str) -> Status {
     inst.null_arg(func, what)
 }
 
@@ -170,8 +170,8 @@ pub unsafe extern "C" fn fmi2Instantiate(
                 }
             },
         };
-        match Instance::with_api(
-            &super::ADAPTER,
+        match Instance::new(
+            &super::adapter::ADAPTER,
             interface,
             &shown,
             &guid,
@@ -343,11 +343,11 @@ macro_rules! accessor {
 
 accessor!(
     /// Read Real variables (outputs are brought up to date with the inputs first).
-    fmi2GetReal, *mut Real, slice_mut, get_real
+    fmi2GetReal, *mut Real, slice_mut, get_float64
 );
 accessor!(
     /// Read Integer and Enumeration variables.
-    fmi2GetInteger, *mut Integer, slice_mut, get_integer
+    fmi2GetInteger, *mut Integer, slice_mut, get_int
 );
 accessor!(
     /// Read String variables; the pointers stay valid until the variable is set again or the
@@ -356,12 +356,20 @@ accessor!(
 );
 accessor!(
     /// Write Real parameters and inputs.
-    fmi2SetReal, *const Real, slice, set_real
+    fmi2SetReal, *const Real, slice, set_float64
 );
 accessor!(
     /// Write Integer and Enumeration parameters.
-    fmi2SetInteger, *const Integer, slice, set_integer
+    fmi2SetInteger, *const Integer, slice, set_int
 );
+
+/// A Boolean getter or setter: this FMU has no Boolean variable (nvr = 0 succeeds).
+fn no_booleans(inst: &Instance, func: &'static str, states: u8, vrs: &[u32]) -> Status {
+    if !inst.allowed_in(func, states) {
+        return Status::Error;
+    }
+    inst.no_variables(func, vrs, vrs.len())
+}
 
 /// Read Boolean variables: this FMU has none (nvr = 0 succeeds).
 ///
@@ -378,7 +386,7 @@ pub unsafe extern "C" fn fmi2GetBoolean(
     // SAFETY: the caller's contract.
     unsafe {
         call(c, F, |inst| match slice(vr, nvr) {
-            Some(vrs) => inst.get_boolean(vrs),
+            Some(vrs) => no_booleans(inst, F, allowed::GET, vrs),
             None => null_arg(inst, F, "vr"),
         })
     }
@@ -399,7 +407,7 @@ pub unsafe extern "C" fn fmi2SetBoolean(
     // SAFETY: the caller's contract.
     unsafe {
         call(c, F, |inst| match slice(vr, nvr) {
-            Some(vrs) => inst.set_boolean(vrs),
+            Some(vrs) => no_booleans(inst, F, allowed::SET, vrs),
             None => null_arg(inst, F, "vr"),
         })
     }
@@ -444,7 +452,11 @@ pub unsafe extern "C" fn fmi2SetString(
 pub unsafe extern "C" fn fmi2GetFMUstate(c: Component, state: *mut FmuState) -> FmiStatus {
     const F: &str = "fmi2GetFMUstate";
     // SAFETY: the caller's contract.
-    unsafe { call(c, F, |inst| fmu_state::get(&STATE_KIND, inst, F, state)) }
+    unsafe {
+        call(c, F, |inst| {
+            fmu_state::get(&STATE_KIND, inst, Call::GetFMUState, state)
+        })
+    }
 }
 
 /// Restore a saved state.
@@ -455,7 +467,11 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: Component, state: *mut FmuState) -> 
 pub unsafe extern "C" fn fmi2SetFMUstate(c: Component, state: FmuState) -> FmiStatus {
     const F: &str = "fmi2SetFMUstate";
     // SAFETY: the caller's contract.
-    unsafe { call(c, F, |inst| fmu_state::set(&STATE_KIND, inst, F, state)) }
+    unsafe {
+        call(c, F, |inst| {
+            fmu_state::set(&STATE_KIND, inst, Call::SetFMUState, state)
+        })
+    }
 }
 
 /// Free a saved state and set `*state` to NULL (a NULL `*state` is ignored).
@@ -466,7 +482,11 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: Component, state: FmuState) -> FmiSt
 pub unsafe extern "C" fn fmi2FreeFMUstate(c: Component, state: *mut FmuState) -> FmiStatus {
     const F: &str = "fmi2FreeFMUstate";
     // SAFETY: the caller's contract.
-    unsafe { call(c, F, |inst| fmu_state::free(&STATE_KIND, inst, F, state)) }
+    unsafe {
+        call(c, F, |inst| {
+            fmu_state::free(&STATE_KIND, inst, Call::FreeFMUState, state)
+        })
+    }
 }
 
 /// The size in bytes of a state's serialisation.
@@ -483,7 +503,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     // SAFETY: the caller's contract.
     unsafe {
         call(c, F, |inst| {
-            fmu_state::serialized_size(&STATE_KIND, inst, F, state, size)
+            fmu_state::serialized_size(&STATE_KIND, inst, Call::SerializedFMUStateSize, state, size)
         })
     }
 }
@@ -503,7 +523,14 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     // SAFETY: the caller's contract.
     unsafe {
         call(c, F, |inst| {
-            fmu_state::serialize(&STATE_KIND, inst, F, state, bytes as *mut u8, size)
+            fmu_state::serialize(
+                &STATE_KIND,
+                inst,
+                Call::SerializeFMUState,
+                state,
+                bytes as *mut u8,
+                size,
+            )
         })
     }
 }
@@ -524,7 +551,14 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     // SAFETY: the caller's contract.
     unsafe {
         call(c, F, |inst| {
-            fmu_state::deserialize(&STATE_KIND, inst, F, bytes as *const u8, size, state)
+            fmu_state::deserialize(
+                &STATE_KIND,
+                inst,
+                Call::DeserializeFMUState,
+                bytes as *const u8,
+                size,
+                state,
+            )
         })
     }
 }
@@ -561,7 +595,7 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
             let Some(du) = slice_mut(dv_unknown, n_unknown) else {
                 return null_arg(inst, F, "dvUnknown");
             };
-            inst.directional_derivative(F, u, k, dk, du)
+            inst.directional_derivative(u, k, dk, du)
         })
     }
 }
@@ -714,7 +748,7 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     // SAFETY: the caller's contract.
     unsafe {
         call(c, F, |inst| {
-            if !inst.allowed(F, allowed::SET) {
+            if !inst.allowed_in(F, allowed::SET) {
                 return Status::Error;
             }
             inst.error(
@@ -741,7 +775,7 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     // SAFETY: the caller's contract.
     unsafe {
         call(c, F, |inst| {
-            if !inst.allowed(F, allowed::GET) {
+            if !inst.allowed_in(F, allowed::GET) {
                 return Status::Error;
             }
             inst.error(F, "not supported (maxOutputDerivativeOrder = 0)")
@@ -783,7 +817,7 @@ pub unsafe extern "C" fn fmi2CancelStep(c: Component) -> FmiStatus {
                 F,
                 &format!(
                     "no step is in progress (steps are synchronous); state {}",
-                    inst.state().name()
+                    inst.state_name()
                 ),
             )
         })
@@ -810,7 +844,7 @@ unsafe fn status_query<T>(
     // SAFETY: the caller's contract.
     unsafe {
         call(c, func, |inst| {
-            if !inst.allowed(func, STATUS_STATES) {
+            if !inst.allowed_in(func, STATUS_STATES) {
                 return Status::Error;
             }
             match answer {

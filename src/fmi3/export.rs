@@ -2,13 +2,15 @@
 //! co-simulation, model exchange, scheduled execution) and no other `fmi3`-prefixed symbol. The
 //! names do not collide with the `fmi2*` ones, so the one library serves both FMUs.
 //!
-//! Co-simulation runs the same [`Instance`] as FMI 2.0 (its messages name the FMI 3.0 functions);
-//! what FMI 3.0 adds is checked here: `nValues` on every get and set (an array variable holds
-//! [`WEAR_POINTS`](crate::boundary::variables::WEAR_POINTS) values), the instantiation token, a NULL `resourcePath` (no resource folder),
-//! a NULL `instanceEnvironment` (handed back as it is) and a NULL `logMessage` (errors and
-//! warnings then go to stderr, debug messages nowhere). Model exchange, scheduled execution,
-//! model exchange runs on the same instance (`fmi3InstantiateModelExchange`; no continuous
-//! states, profile updates as events), and the directional derivatives are the instance's.
+//! Co-simulation and model exchange run the same [`Instance`] as FMI 2.0, with this standard's
+//! adapter ([`super::adapter`]: its messages name the FMI 3.0 functions; `nValues` on every get
+//! and set is the instance's count, an array variable holding
+//! [`WEAR_POINTS`](crate::boundary::variables::WEAR_POINTS) values). Checked here: the
+//! instantiation token, a NULL `resourcePath` (no resource folder), a NULL
+//! `instanceEnvironment` (handed back as it is) and a NULL `logMessage` (errors and warnings then
+//! go to stderr, debug messages nowhere). Model exchange (`fmi3InstantiateModelExchange`) has no
+//! continuous states and makes profile updates as events; the directional derivatives are the
+//! instance's.
 //! Scheduled execution, event mode in co-simulation, clocks, configuration mode, adjoint
 //! derivatives and dependencies are not supported: those functions log and return fmi3Error (the
 //! instantiation function returns NULL).
@@ -24,8 +26,9 @@ use std::path::PathBuf;
 use std::ptr;
 
 use super::types::*;
+use crate::fmu::adapter::Call;
 use crate::fmu::fmu_state;
-use crate::fmu::instance::{Fmi3Type, Instance, Interface, LogFn, Status, allowed};
+use crate::fmu::instance::{Instance, Interface, LogFn, Status, allowed};
 use crate::handle;
 use crate::handle::{panic_text, slice, slice_mut, text};
 
@@ -35,7 +38,6 @@ const TAG: u64 = 0x5752_5746_4d55_3330; // "WRWFMU30"
 const STATE_KIND: fmu_state::Kind = fmu_state::Kind {
     tag: 0x5752_5753_5441_5433, // "WRWSTAT3"
     label: "FMUState",
-    size_fn: "fmi3SerializedFMUStateSize",
 };
 
 /// Run `f` on the instance behind `c` (looked up among the live instances, held by this call
@@ -70,7 +72,7 @@ unsafe fn call(
     )
 }
 
-fn null_arg(inst: &Instance, func: &str, what: &str) -> Status {
+fn null_arg(inst: &Instance, func: &'static str, what: &str) -> Status {
     inst.null_arg(func, what)
 }
 
@@ -201,8 +203,8 @@ unsafe fn instantiate(
         let resources = unsafe { text(resource_path) }
             .filter(|p| !p.is_empty())
             .map(PathBuf::from);
-        match Instance::with_api(
-            &super::words::ADAPTER,
+        match Instance::new(
+            &super::adapter::ADAPTER,
             interface,
             &shown,
             &token,
@@ -451,7 +453,7 @@ pub unsafe extern "C" fn fmi3SetFloat64(
 }
 
 macro_rules! int_access {
-    ($(#[$doc:meta])* $get:ident, $set:ident, $t:ty, $kind:expr) => {
+    ($(#[$doc:meta])* $get:ident, $set:ident, $t:ty) => {
         $(#[$doc])*
         ///
         /// # Safety
@@ -474,15 +476,7 @@ macro_rules! int_access {
                     let Some(vals) = slice_mut(value, n_values) else {
                         return null_arg(inst, F, "values");
                     };
-                    let mut wide = vec![0i64; vals.len()];
-                    let s = inst.get_int(vrs, &mut wide, $kind);
-                    if s == Status::Ok {
-                        for (o, w) in vals.iter_mut().zip(&wide) {
-                            // the values are Integers or Enumeration items: they fit
-                            *o = *w as $t;
-                        }
-                    }
-                    s
+                    inst.get_int::<$t>(vrs, vals)
                 })
             }
         }
@@ -509,8 +503,7 @@ macro_rules! int_access {
                     let Some(vals) = slice(value, n_values) else {
                         return null_arg(inst, F, "values");
                     };
-                    let wide: Vec<i64> = vals.iter().map(|&v| v as i64).collect();
-                    inst.set_int(vrs, &wide, $kind)
+                    inst.set_int::<$t>(vrs, vals)
                 })
             }
         }
@@ -520,11 +513,11 @@ macro_rules! int_access {
 int_access!(
     /// Read or write the Int32 variables (`strips`, `elements`, `S.patches`, `status`,
     /// `profileUpdates`).
-    fmi3GetInt32, fmi3SetInt32, i32, Fmi3Type::Int32
+    fmi3GetInt32, fmi3SetInt32, i32
 );
 int_access!(
     /// Read or write the Enumerations (FMI 3.0 accesses them as Int64; items are 1-based).
-    fmi3GetInt64, fmi3SetInt64, i64, Fmi3Type::Int64
+    fmi3GetInt64, fmi3SetInt64, i64
 );
 
 macro_rules! no_variables {
@@ -572,23 +565,20 @@ macro_rules! no_variables {
 /// `vr` is NULL or holds `nvr` elements.
 unsafe fn none_of_type(
     inst: &Instance,
-    func: &str,
+    func: &'static str,
     vr: *const ValueReference3,
     nvr: usize,
     n_values: usize,
     states: u8,
 ) -> Status {
-    if !inst.allowed(func, states) {
+    if !inst.allowed_in(func, states) {
         return Status::Error;
     }
     // SAFETY: the caller's contract.
     let Some(vrs) = (unsafe { slice(vr, nvr) }) else {
         return null_arg(inst, func, "valueReferences");
     };
-    match inst.fmi3_count(func, vrs, Fmi3Type::None, n_values) {
-        Ok(_) => Status::Ok,
-        Err(s) => s,
-    }
+    inst.no_variables(func, vrs, n_values)
 }
 
 no_variables!(
@@ -647,12 +637,6 @@ pub unsafe extern "C" fn fmi3GetString(
             let Some(vals) = slice_mut(value, n_values) else {
                 return null_arg(inst, F, "values");
             };
-            if !inst.allowed(F, allowed::GET) {
-                return Status::Error;
-            }
-            if let Err(s) = inst.fmi3_count(F, vrs, Fmi3Type::String, n_values) {
-                return s;
-            }
             inst.get_string(vrs, vals)
         })
     }
@@ -680,12 +664,6 @@ pub unsafe extern "C" fn fmi3SetString(
             let Some(vals) = slice(value, n_values) else {
                 return null_arg(inst, F, "values");
             };
-            if !inst.allowed(F, allowed::SET) {
-                return Status::Error;
-            }
-            if let Err(s) = inst.fmi3_count(F, vrs, Fmi3Type::String, n_values) {
-                return s;
-            }
             let strs: Vec<Option<&CStr>> = vals
                 .iter()
                 .map(|&p| (!p.is_null()).then(|| CStr::from_ptr(p)))
@@ -823,7 +801,11 @@ pub unsafe extern "C" fn fmi3GetVariableDependencies(
 pub unsafe extern "C" fn fmi3GetFMUState(c: Instance3, state: *mut FmuState3) -> Status3 {
     const F: &str = "fmi3GetFMUState";
     // SAFETY: the caller's contract.
-    unsafe { call(c, F, |inst| fmu_state::get(&STATE_KIND, inst, F, state)) }
+    unsafe {
+        call(c, F, |inst| {
+            fmu_state::get(&STATE_KIND, inst, Call::GetFMUState, state)
+        })
+    }
 }
 
 /// Restore a saved state.
@@ -834,7 +816,11 @@ pub unsafe extern "C" fn fmi3GetFMUState(c: Instance3, state: *mut FmuState3) ->
 pub unsafe extern "C" fn fmi3SetFMUState(c: Instance3, state: FmuState3) -> Status3 {
     const F: &str = "fmi3SetFMUState";
     // SAFETY: the caller's contract.
-    unsafe { call(c, F, |inst| fmu_state::set(&STATE_KIND, inst, F, state)) }
+    unsafe {
+        call(c, F, |inst| {
+            fmu_state::set(&STATE_KIND, inst, Call::SetFMUState, state)
+        })
+    }
 }
 
 /// Free a saved state and set `*state` to NULL (a NULL `*state` is ignored).
@@ -845,7 +831,11 @@ pub unsafe extern "C" fn fmi3SetFMUState(c: Instance3, state: FmuState3) -> Stat
 pub unsafe extern "C" fn fmi3FreeFMUState(c: Instance3, state: *mut FmuState3) -> Status3 {
     const F: &str = "fmi3FreeFMUState";
     // SAFETY: the caller's contract.
-    unsafe { call(c, F, |inst| fmu_state::free(&STATE_KIND, inst, F, state)) }
+    unsafe {
+        call(c, F, |inst| {
+            fmu_state::free(&STATE_KIND, inst, Call::FreeFMUState, state)
+        })
+    }
 }
 
 /// The size in bytes of a state's serialisation.
@@ -862,7 +852,7 @@ pub unsafe extern "C" fn fmi3SerializedFMUStateSize(
     // SAFETY: the caller's contract.
     unsafe {
         call(c, F, |inst| {
-            fmu_state::serialized_size(&STATE_KIND, inst, F, state, size)
+            fmu_state::serialized_size(&STATE_KIND, inst, Call::SerializedFMUStateSize, state, size)
         })
     }
 }
@@ -882,7 +872,14 @@ pub unsafe extern "C" fn fmi3SerializeFMUState(
     // SAFETY: the caller's contract.
     unsafe {
         call(c, F, |inst| {
-            fmu_state::serialize(&STATE_KIND, inst, F, state, bytes, size)
+            fmu_state::serialize(
+                &STATE_KIND,
+                inst,
+                Call::SerializeFMUState,
+                state,
+                bytes,
+                size,
+            )
         })
     }
 }
@@ -903,7 +900,14 @@ pub unsafe extern "C" fn fmi3DeserializeFMUState(
     // SAFETY: the caller's contract.
     unsafe {
         call(c, F, |inst| {
-            fmu_state::deserialize(&STATE_KIND, inst, F, bytes, size, state)
+            fmu_state::deserialize(
+                &STATE_KIND,
+                inst,
+                Call::DeserializeFMUState,
+                bytes,
+                size,
+                state,
+            )
         })
     }
 }
@@ -952,7 +956,7 @@ pub unsafe extern "C" fn fmi3GetDirectionalDerivative(
             let Some(out) = slice_mut(sensitivity, n_sensitivity) else {
                 return null_arg(inst, F, "sensitivity");
             };
-            inst.directional_derivative(F, u, k, sd, out)
+            inst.directional_derivative(u, k, sd, out)
         })
     }
 }
@@ -1020,15 +1024,7 @@ unsupported_fns! {
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3EnterEventMode(c: Instance3) -> Status3 {
     // SAFETY: the caller's contract.
-    unsafe {
-        call(c, "fmi3EnterEventMode", |i| {
-            // FMI 3.0: from continuous-time mode only (FMI 2.0 also allows it in event mode)
-            if !i.model_exchange("fmi3EnterEventMode", allowed::CONT) {
-                return Status::Error;
-            }
-            i.enter_event_mode()
-        })
-    }
+    unsafe { call(c, "fmi3EnterEventMode", |i| i.enter_event_mode()) }
 }
 
 /// Model exchange: leave event mode for the integration.
@@ -1127,15 +1123,7 @@ pub unsafe extern "C" fn fmi3CompletedIntegratorStep(
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi3SetTime(c: Instance3, time: Float64) -> Status3 {
     // SAFETY: the caller's contract.
-    unsafe {
-        call(c, "fmi3SetTime", |i| {
-            // FMI 3.0: in continuous-time mode only (FMI 2.0 also allows it in event mode)
-            if !i.model_exchange("fmi3SetTime", allowed::CONT) {
-                return Status::Error;
-            }
-            i.set_time(time)
-        })
-    }
+    unsafe { call(c, "fmi3SetTime", |i| i.set_time(time)) }
 }
 
 macro_rules! no_states {
@@ -1184,7 +1172,7 @@ macro_rules! counts {
                 // SAFETY: the caller's contract.
                 unsafe {
                     call(c, F, |inst| {
-                        if !inst.model_exchange(F, allowed::ANY) {
+                        if !inst.model_exchange_in(F, allowed::ANY) {
                             return Status::Error;
                         }
                         if n.is_null() {

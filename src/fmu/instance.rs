@@ -1,42 +1,49 @@
-//! One FMU instance: its state machine, its variable values, the model it evaluates, the patch
-//! tracking, the wear accumulation and profile update ([`super::wear`]) and the FMU state
-//! (get/set/serialise). Safe Rust: the C functions of [`crate::fmi2::export`] turn pointers into slices
-//! and call these methods.
+//! One FMU instance, the same under both standards: its state machine, its variable values (the
+//! value API, `instance/values.rs`), the model it evaluates, the patch tracking, the wear accumulation
+//! and profile update ([`crate::wear::accumulate`]) and the FMU state (get/set/serialise). The
+//! interface (co-simulation or model exchange, [`Interface`]) is a property of the instance,
+//! chosen at instantiation. Safe Rust: the C functions of each adapter's `export` turn pointers
+//! into slices and call these methods; everything a standard decides — the function and state
+//! names of the messages, the states each call is allowed in, what its model description calls
+//! a variable — comes from the instance's [`Adapter`].
 //!
 //! # Per step
-//! `fmi2DoStep` evaluates the model if an input or parameter changed, adds `speed·h` to
-//! `distance`, adds each wheel's wear (depth per revolution × |ω|·h/2π × wearScale) and writes
-//! the wear outputs where the depth changed, then applies a profile update if one is due. Nothing
-//! of it allocates but the profile update.
+//! A co-simulation step (`DoStep`) evaluates the model if an input or parameter changed, adds
+//! `speed·h` to `distance`, adds each wheel's wear (depth per revolution × |ω|·h/2π × wearScale)
+//! and writes the wear outputs where the depth changed, then applies a profile update if one is
+//! due. Nothing of it allocates but the profile update.
 //!
-//! # State machine (FMI 2.0 co-simulation)
+//! # State machine (co-simulation)
+//! By [`Call`]; FMI 3.0 sets up the experiment in `fmi3EnterInitializationMode` and calls
+//! StepComplete Step Mode.
 //! ```text
-//!  fmi2Instantiate ─► Instantiated ──fmi2EnterInitializationMode──► InitializationMode
-//!                        ▲   (fmi2SetupExperiment)                       │ fmi2ExitInitializationMode
-//!                        │                                               ▼
-//!                  fmi2Reset ◄──────────── Terminated ◄─fmi2Terminate── StepComplete ◄─┐ fmi2DoStep
-//!                  (from every state)                                       │ └──────────┘
-//!                                                          an evaluation fails ▼
-//!                                                                         Error
+//!  Instantiate ─► Instantiated ──EnterInitializationMode──► InitializationMode
+//!                    ▲   (SetupExperiment)                       │ ExitInitializationMode
+//!                    │                                           ▼
+//!                  Reset ◄──────────── Terminated ◄─Terminate── StepComplete ◄─┐ DoStep
+//!                  (from every state)                               │ └──────┘
+//!                                                  an evaluation fails ▼
+//!                                                                   Error
 //! ```
-//! A call not allowed in the current state returns fmi2Error, logs the function and the state,
-//! and leaves the instance unchanged. A call with bad arguments (unknown value reference, a
-//! value of the wrong kind) likewise. A failed evaluation (a refused input, a derailed wheelset)
-//! or a refused parameter set moves the instance to Error; from there fmi2Reset,
-//! fmi2SetFMUstate or fmi2FreeInstance go on.
+//! A call not allowed in the current state ([`Adapter::allowed`]) returns `Error`, logs the
+//! function and the state, and leaves the instance unchanged. A call with bad arguments (unknown
+//! value reference, a value of the wrong kind) likewise. A failed evaluation (a refused input, a
+//! derailed wheelset) or a refused parameter set moves the instance to Error; from there Reset,
+//! SetFMUState or freeing the instance go on.
 #![deny(unsafe_code)]
 
-use std::ffi::{CStr, CString, c_char};
+use std::ffi::CString;
 use std::path::PathBuf;
 
+use super::adapter::{Adapter, Call, Func};
 use super::log::{LOG_CALLS, LOG_CATEGORIES, LOG_ERROR, LOG_EVENTS, LOG_WARNING};
 use crate::boundary::config::{Evaluator, Guess, Parameters, STATUS_MORE_PATCHES};
 use crate::boundary::si::{WrwResult, WrwState, WrwWheel};
 use crate::boundary::variables::{
     Causality, FMU_PATCHES, INPUTS, INT_PARAMS, INT_VR, PATCH_OUTPUTS, REAL_PARAMS, REAL_VR_END,
     STR_PARAMS, STR_VR, Start, VR_DISTANCE, VR_PATCHES, VR_PROFILE_UPDATES, VR_SPEED, VR_STATUS,
-    Var, VarType, Variability, WEAR_POINTS, WHEEL_OUTPUTS, WHEEL_WEAR_OUTPUTS, WHEELSET_OUTPUTS,
-    WearArray, array_vr, patch_vr, variables, wheel_vr,
+    Var, VarType, WEAR_POINTS, WHEEL_OUTPUTS, WHEEL_WEAR_OUTPUTS, WHEELSET_OUTPUTS, WearArray,
+    array_vr, patch_vr, variables, wheel_vr,
 };
 use crate::boundary::variables::{DISTANCE_RANGE, WEAR_DEPTH_RANGE};
 use crate::model::{STATUS_CLAMPED, STATUS_NOT_CONVERGED};
@@ -45,41 +52,43 @@ use crate::wear::{WearGeometry, WearState};
 
 mod derivatives;
 mod model_exchange;
+mod values;
 pub use model_exchange::EventInfo;
+pub use values::{IntValue, Wants, fmi3_array, is_array_element};
 
-/// fmi2Status.
+/// A call's status: the values of fmi2Status and fmi3Status, which are the same.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
 #[repr(i32)]
 pub enum Status {
-    /// fmi2OK.
+    /// OK.
     Ok = 0,
-    /// fmi2Warning.
+    /// Warning.
     Warning = 1,
-    /// fmi2Discard.
+    /// Discard.
     Discard = 2,
-    /// fmi2Error.
+    /// Error.
     Error = 3,
-    /// fmi2Fatal.
+    /// Fatal.
     Fatal = 4,
 }
 
 /// The instance's state.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum State {
-    /// After fmi2Instantiate or fmi2Reset.
+    /// After instantiation or Reset.
     Instantiated,
-    /// Between fmi2EnterInitializationMode and fmi2ExitInitializationMode.
+    /// Between EnterInitializationMode and ExitInitializationMode.
     InitializationMode,
-    /// Initialised; ready for fmi2DoStep.
+    /// Co-simulation, initialised: ready for DoStep (FMI 3.0's Step Mode).
     StepComplete,
-    /// After fmi2Terminate.
+    /// After Terminate.
     Terminated,
     /// After an error: only getters, reset, set-state and free.
     Error,
-    /// Model exchange: after fmi2ExitInitializationMode, fmi2EnterEventMode or a completed step
-    /// that asked for an event (a profile update is made here, in fmi2NewDiscreteStates).
+    /// Model exchange: after ExitInitializationMode, EnterEventMode or a completed step that
+    /// asked for an event (a profile update is made here, in UpdateDiscreteStates).
     EventMode,
-    /// Model exchange: between fmi2EnterContinuousTimeMode and the next event; the integrator's
+    /// Model exchange: between EnterContinuousTimeMode and the next event; the integrator's
     /// stages set time and inputs, and read the outputs.
     ContinuousTimeMode,
 }
@@ -87,25 +96,23 @@ pub enum State {
 /// The interface an instance serves, fixed at instantiation: one library, one variable table.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Interface {
-    /// Co-simulation: fmi2DoStep.
+    /// Co-simulation: DoStep.
     CoSimulation,
-    /// Model exchange: the importer's integrator, fmi2SetTime, fmi2CompletedIntegratorStep, events.
+    /// Model exchange: the importer's integrator, SetTime, CompletedIntegratorStep, events.
     ModelExchange,
 }
 
 impl State {
-    /// The name used in log messages.
-    pub fn name(self) -> &'static str {
-        match self {
-            State::Instantiated => "Instantiated",
-            State::InitializationMode => "InitializationMode",
-            State::StepComplete => "StepComplete",
-            State::Terminated => "Terminated",
-            State::Error => "Error",
-            State::EventMode => "EventMode",
-            State::ContinuousTimeMode => "ContinuousTimeMode",
-        }
-    }
+    /// Every state.
+    pub const ALL: [State; 7] = [
+        State::Instantiated,
+        State::InitializationMode,
+        State::StepComplete,
+        State::Terminated,
+        State::Error,
+        State::EventMode,
+        State::ContinuousTimeMode,
+    ];
     fn bit(self) -> u8 {
         match self {
             State::Instantiated => 1,
@@ -119,7 +126,8 @@ impl State {
     }
 }
 
-/// Sets of states in which a function is allowed.
+/// The state bits, and the sets of them, that the adapters' tables of allowed states are written
+/// in ([`Adapter::allowed`]).
 pub mod allowed {
     /// Instantiated.
     pub const INSTANTIATED: u8 = 1;
@@ -145,59 +153,8 @@ pub mod allowed {
     pub const RUNNING: u8 = STEP | EVENT | CONT;
 }
 
-fn state_names(mask: u8) -> String {
-    let all = [
-        crate::fmu::instance::State::Instantiated,
-        State::InitializationMode,
-        State::StepComplete,
-        State::Terminated,
-        State::Error,
-        State::EventMode,
-        State::ContinuousTimeMode,
-    ];
-    let v: Vec<&str> = all
-        .iter()
-        .filter(|s| mask & s.bit() != 0)
-        .map(|s| s.name())
-        .collect();
-    v.join(", ")
-}
-
 /// The logger: (status, category, message).
 pub type LogFn = Box<dyn Fn(Status, &str, &str)>;
-
-/// Which FMI version's functions drive the instance: the same instance serves both, and its
-/// messages name the functions and states of the version the importer calls.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Api {
-    /// FMI 2.0 (`fmi2*`, the GUID of the FMI 2.0 model description).
-    Fmi2,
-    /// FMI 3.0 (`fmi3*`, the instantiation token of the FMI 3.0 model description).
-    Fmi3,
-}
-
-/// What a standard's adapter gives its instances: which standard it is, the token its model
-/// description carries, and its words. The instance writes its messages in FMI 2.0's words;
-/// `words` puts them in the adapter's ([`crate::fmi2::ADAPTER`], [`crate::fmi3::words::ADAPTER`]).
-pub struct Adapter {
-    /// The standard.
-    pub api: Api,
-    /// The GUID (FMI 2.0) or instantiation token (FMI 3.0) of the adapter's model description.
-    pub token: fn() -> String,
-    /// What the token is called in messages ("GUID", "instantiation token").
-    pub token_name: &'static str,
-    /// The instantiation functions named in messages: co-simulation, model exchange.
-    pub instantiate: [&'static str; 2],
-    /// A message of the instance in the adapter's words.
-    pub words: fn(&str) -> String,
-}
-
-impl Adapter {
-    /// The instantiation function of `interface`.
-    pub fn instantiate(&self, interface: Interface) -> &'static str {
-        self.instantiate[(interface == Interface::ModelExchange) as usize]
-    }
-}
 
 /// Wheel profile coordinate (m) within which a patch is taken to be the one of the last
 /// evaluation; the nearest is matched first.
@@ -321,7 +278,7 @@ pub struct Snapshot {
     /// Model exchange: the time up to which the wear and distance are accumulated (the last
     /// completed integrator step or event); co-simulation: the time.
     step_start: f64,
-    /// Model exchange: the completed step before that (fmi2SetTime may go back to it).
+    /// Model exchange: the completed step before that (SetTime may go back to it).
     prev_step_start: f64,
     /// Model exchange: the patch tracking of the last accepted point; in continuous-time mode
     /// every evaluation numbers its patches from it (as `guess` for the warm start).
@@ -411,16 +368,6 @@ fn array_slots(index: &Index) -> [[usize; 6]; 2] {
     })
 }
 
-/// What a getter's value references ask for: outputs (the model must be evaluated at the current
-/// inputs) or calculated parameters (the model must be built from the parameters).
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
-pub struct Wants {
-    /// An output among them.
-    pub output: bool,
-    /// A calculated parameter among them.
-    pub calculated: bool,
-}
-
 /// An FMU instance.
 pub struct Instance {
     adapter: &'static Adapter,
@@ -442,7 +389,7 @@ pub struct Instance {
     wear_geo: Option<WearGeometry>,
     params_dirty: bool,
     /// The evaluator's wheels may not be those the wear state's profile updates made (after
-    /// fmi2SetFMUstate or fmi2Reset): set them before the next evaluation.
+    /// SetFMUState or Reset): set them before the next evaluation.
     wheels_dirty: bool,
     /// [`array_slots`].
     arrays: [[usize; 6]; 2],
@@ -453,13 +400,13 @@ pub struct Instance {
     v: Snapshot,
 }
 
-/// What went wrong in fmi2Instantiate.
+/// What went wrong in instantiation.
 pub type InstantiateError = String;
 
 impl Instance {
     /// An instance for the adapter's standard: `token` must be its GUID or instantiation token;
     /// `resources` is the resource folder (none: profile files only by absolute path).
-    pub fn with_api(
+    pub fn new(
         adapter: &'static Adapter,
         interface: Interface,
         name: &str,
@@ -472,7 +419,7 @@ impl Instance {
         if token != own {
             let msg = format!(
                 "{}: the {} {token:?} is not this FMU's {own}: the model description and the binary do not belong together",
-                adapter.instantiate(interface),
+                (adapter.name)(Call::Instantiate(interface)),
                 adapter.token_name
             );
             return Err((logger, msg));
@@ -540,7 +487,7 @@ impl Instance {
             if !r.is_dir() {
                 let msg = format!(
                     "{}: the resource folder {} does not exist: profile files named in parameters cannot be found there",
-                    inst.instantiate_name(),
+                    inst.name(Call::Instantiate(interface)),
                     r.display()
                 );
                 inst.log(Status::Warning, LOG_WARNING, &msg);
@@ -550,8 +497,28 @@ impl Instance {
     }
 
     /// The instance name.
-    pub fn name(&self) -> &str {
+    pub fn instance_name(&self) -> &str {
         &self.name
+    }
+
+    /// The name of function `f` in the adapter's standard.
+    pub fn name(&self, f: impl Func) -> &'static str {
+        f.name(self.adapter)
+    }
+
+    /// The name of the current state in the adapter's standard.
+    pub fn state_name(&self) -> &'static str {
+        (self.adapter.state_name)(self.v.state)
+    }
+
+    /// The names of the states in `mask`, in the adapter's standard.
+    fn state_names(&self, mask: u8) -> String {
+        let v: Vec<&str> = State::ALL
+            .iter()
+            .filter(|s| mask & s.bit() != 0)
+            .map(|&s| (self.adapter.state_name)(s))
+            .collect();
+        v.join(", ")
     }
 
     /// The state.
@@ -591,34 +558,25 @@ impl Instance {
         self.v.wear.clear();
     }
 
-    /// Log through the importer's logger; category index into [`LOG_CATEGORIES`]. The message,
-    /// written in FMI 2.0's words, goes out in the adapter's (`Adapter::words`).
+    /// Log through the importer's logger; category index into [`LOG_CATEGORIES`].
     pub fn log(&self, status: Status, category: usize, msg: &str) {
         if self.log_on[category] {
-            match self.adapter.api {
-                Api::Fmi2 => (self.logger)(status, LOG_CATEGORIES[category].0, msg),
-                Api::Fmi3 => (self.logger)(
-                    status,
-                    LOG_CATEGORIES[category].0,
-                    &(self.adapter.words)(msg),
-                ),
-            }
+            (self.logger)(status, LOG_CATEGORIES[category].0, msg);
         }
     }
 
-    /// The FMI version whose functions drive the instance.
-    pub fn api(&self) -> Api {
-        self.adapter.api
+    /// Log that argument `what` of `f` is a NULL pointer; `Error`.
+    pub fn null_arg(&self, f: impl Func, what: &str) -> Status {
+        self.error(f, &format!("argument {what} is a NULL pointer"))
     }
 
-    /// Log that argument `what` of `func` is a NULL pointer; fmi2Error.
-    pub fn null_arg(&self, func: &str, what: &str) -> Status {
-        self.error(func, &format!("argument {what} is a NULL pointer"))
-    }
-
-    /// Log an error of `func` (always reported).
-    pub fn error(&self, func: &str, msg: &str) -> Status {
-        self.log(Status::Error, LOG_ERROR, &format!("{func}: {msg}"));
+    /// Log an error of `f`, prefixed with its name (always reported); `Error`.
+    pub fn error(&self, f: impl Func, msg: &str) -> Status {
+        self.log(
+            Status::Error,
+            LOG_ERROR,
+            &format!("{}: {msg}", self.name(f)),
+        );
         Status::Error
     }
 
@@ -632,40 +590,51 @@ impl Instance {
         self.log(
             Status::Ok,
             LOG_CALLS,
-            &format!("{func} (state {})", self.v.state.name()),
+            &format!("{func} (state {})", self.state_name()),
         );
     }
 
-    /// Check that `func` may be called now; logs and returns `false` if not.
-    pub fn allowed(&self, func: &str, mask: u8) -> bool {
+    /// Check that `call` may be called now (in a state the adapter allows it in); logs and
+    /// returns `false` if not.
+    pub fn allowed(&self, call: Call) -> bool {
+        self.allowed_in(call, (self.adapter.allowed)(call))
+    }
+
+    /// Check that `f` (a function of the adapter's own) may be called now, in the states
+    /// `mask`; logs and returns `false` if not.
+    pub fn allowed_in(&self, f: impl Func, mask: u8) -> bool {
         if mask & self.v.state.bit() != 0 {
             return true;
         }
         self.error(
-            func,
+            f,
             &format!(
                 "not allowed in state {} (allowed in: {})",
-                self.v.state.name(),
-                state_names(mask)
+                self.state_name(),
+                self.state_names(mask)
             ),
         );
         false
     }
 
     /// After a panic inside a call: log it and go to the Error state.
-    pub fn on_panic(&mut self, func: &str, what: &str) {
+    pub fn on_panic(&mut self, func: &'static str, what: &str) {
         self.v.state = State::Error;
         self.quiet = false;
         self.error(
             func,
-            &format!("internal error (a Rust panic, caught at the FMI boundary): {what}; the instance is now in state Error (fmi2Reset recovers)"),
+            &format!(
+                "internal error (a Rust panic, caught at the FMI boundary): {what}; the instance is now in state {} ({} recovers)",
+                self.state_name(),
+                self.name(Call::Reset)
+            ),
         );
     }
 
-    /// fmi2SetDebugLogging.
+    /// SetDebugLogging: the debug categories on or off, all of them or those named.
     pub fn set_debug_logging(&mut self, on: bool, categories: &[&str]) -> Status {
-        const F: &str = "fmi2SetDebugLogging";
-        if !self.allowed(F, allowed::ANY) {
+        const F: Call = Call::SetDebugLogging;
+        if !self.allowed(F) {
             return Status::Error;
         }
         if categories.is_empty() {
@@ -697,10 +666,10 @@ impl Instance {
         Status::Ok
     }
 
-    /// fmi2SetupExperiment.
+    /// SetupExperiment: the start and stop time.
     pub fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Status {
-        const F: &str = "fmi2SetupExperiment";
-        if !self.allowed(F, allowed::INSTANTIATED) {
+        const F: Call = Call::SetupExperiment;
+        if !self.allowed(F) {
             return Status::Error;
         }
         if !start.is_finite() {
@@ -719,9 +688,9 @@ impl Instance {
         Status::Ok
     }
 
-    /// fmi2EnterInitializationMode.
+    /// EnterInitializationMode.
     pub fn enter_initialization_mode(&mut self) -> Status {
-        if !self.allowed("fmi2EnterInitializationMode", allowed::INSTANTIATED) {
+        if !self.allowed(Call::EnterInitializationMode) {
             return Status::Error;
         }
         self.v.state = State::InitializationMode;
@@ -729,11 +698,11 @@ impl Instance {
         Status::Ok
     }
 
-    /// fmi2ExitInitializationMode: build the model from the parameters and evaluate the outputs at
+    /// ExitInitializationMode: build the model from the parameters and evaluate the outputs at
     /// the start time.
     pub fn exit_initialization_mode(&mut self) -> Status {
-        const F: &str = "fmi2ExitInitializationMode";
-        if !self.allowed(F, allowed::INIT) {
+        const F: Call = Call::ExitInitializationMode;
+        if !self.allowed(F) {
             return Status::Error;
         }
         let mut status = self.outputs_status();
@@ -752,10 +721,10 @@ impl Instance {
         status
     }
 
-    /// fmi2Terminate.
+    /// Terminate.
     pub fn terminate(&mut self) -> Status {
-        const F: &str = "fmi2Terminate";
-        if !self.allowed(F, allowed::RUNNING) {
+        const F: Call = Call::Terminate;
+        if !self.allowed(F) {
             return Status::Error;
         }
         // model exchange: the wear and distance of the way since the last completed step
@@ -768,10 +737,10 @@ impl Instance {
         Status::Ok
     }
 
-    /// fmi2Reset: back to Instantiated with the start values (the model is kept if the
+    /// Reset: back to Instantiated with the start values (the model is kept if the
     /// parameters come back the same).
     pub fn reset(&mut self) -> Status {
-        if !self.allowed("fmi2Reset", allowed::ANY) {
+        if !self.allowed(Call::Reset) {
             return Status::Error;
         }
         self.set_start_values();
@@ -816,7 +785,7 @@ impl Instance {
     }
 
     /// The model for the current parameters, on the wheels the wear state's profile updates made.
-    fn ensure_model(&mut self, func: &str) -> Result<(), Status> {
+    fn ensure_model(&mut self, func: Call) -> Result<(), Status> {
         if self.params_dirty || self.evaluator.is_none() {
             self.build_model(func)?;
         }
@@ -826,7 +795,7 @@ impl Instance {
         Ok(())
     }
 
-    fn build_model(&mut self, func: &str) -> Result<(), Status> {
+    fn build_model(&mut self, func: Call) -> Result<(), Status> {
         let p = match self.parameters() {
             Ok(p) => p,
             Err(e) => {
@@ -862,7 +831,7 @@ impl Instance {
 
     /// Put the model on the wheels of the wear state: the unworn ones before the first profile
     /// update, else those worn by the depth at the last update (as that update made them).
-    fn set_wheels_from_state(&mut self, func: &str) -> Result<(), Status> {
+    fn set_wheels_from_state(&mut self, func: Call) -> Result<(), Status> {
         let w = &self.v.wear;
         let r = match (self.evaluator.as_mut(), self.wear_geo.as_mut()) {
             (Some(ev), _) if w.updates == 0 && !ev.is_worn() => Ok(()),
@@ -998,7 +967,7 @@ impl Instance {
 
     /// The profile update after a step: the worn wheels from the unworn ones and the total depth,
     /// the model rebuilt on them; the next evaluation runs on them. Allocates.
-    fn profile_update(&mut self, func: &str) -> Result<(), Status> {
+    fn profile_update(&mut self, func: Call) -> Result<(), Status> {
         let w = &self.v.wear;
         let k = w.updates + 1;
         let label = update_label(k, w.rolled);
@@ -1055,7 +1024,7 @@ impl Instance {
     /// time, with how far the loads were missed), else `Ok`. A warm-started solve (from the previous
     /// step's solution) that does not converge is repeated from the inputs' pose, so that the
     /// result does not depend on where the previous step was (the sweep direction).
-    fn evaluate(&mut self, func: &str) -> Result<Status, Status> {
+    fn evaluate(&mut self, func: Call) -> Result<Status, Status> {
         self.ensure_model(func)?;
         let st = self.input_state();
         let Some(ev) = self.evaluator.as_mut() else {
@@ -1099,7 +1068,7 @@ impl Instance {
     /// Every Real output within its documented range (the model description's min/max): one
     /// outside it (or NaN) means the state lies beyond the model's validity, and it is refused
     /// (state Error) rather than reported. Allocates nothing unless it fails.
-    fn check_output_ranges(&mut self, func: &str) -> Result<(), Status> {
+    fn check_output_ranges(&mut self, func: Call) -> Result<(), Status> {
         // a branch-free pass over each run (vectorised); the value at fault is looked for only
         // when a run fails (NaN fails both comparisons)
         let reals = &self.v.reals;
@@ -1187,79 +1156,6 @@ impl Instance {
         }
     }
 
-    fn var_for(&self, func: &str, vr: u32, want: &str) -> Result<&Var, Status> {
-        let ix = match want {
-            "Real" => (vr < REAL_VR_END).then(|| self.index.real[vr as usize]),
-            "Integer" => (INT_VR.0..INT_VR.1)
-                .contains(&vr)
-                .then(|| self.index.int[(vr - INT_VR.0) as usize]),
-            "String" => (STR_VR.0..STR_VR.1)
-                .contains(&vr)
-                .then(|| self.index.string[(vr - STR_VR.0) as usize]),
-            _ => None,
-        };
-        match ix {
-            Some(i) if i != NONE => Ok(&self.vars[i as usize]),
-            _ => Err(self.error(
-                func,
-                &format!("value reference {vr} is not a variable of type {want} of this FMU"),
-            )),
-        }
-    }
-
-    fn check_settable(&self, func: &str, v: &Var) -> Result<(), Status> {
-        let ok = match v.causality {
-            Causality::Input => true,
-            Causality::Parameter => match self.v.state {
-                State::Instantiated | State::InitializationMode => true,
-                // a tunable parameter changes at an event in model exchange
-                State::ContinuousTimeMode => false,
-                _ => v.variability != Variability::Fixed,
-            },
-            _ => false,
-        };
-        if ok {
-            return Ok(());
-        }
-        let why = match v.causality {
-            Causality::Parameter if v.variability != Variability::Fixed => {
-                "a tunable parameter is set in event mode (model exchange), not in continuous-time mode"
-            }
-            Causality::Parameter => {
-                "it is a fixed parameter, which can be set only before fmi2ExitInitializationMode"
-            }
-            Causality::Output => "it is an output",
-            Causality::CalculatedParameter => {
-                "it is a calculated parameter, computed from the parameters"
-            }
-            _ => "it is a constant",
-        };
-        Err(self.error(
-            func,
-            &format!(
-                "variable {} (value reference {}) cannot be set in state {}: {why}",
-                v.name,
-                v.vr,
-                self.v.state.name()
-            ),
-        ))
-    }
-
-    fn mark_set(&mut self, causality: Causality) {
-        match causality {
-            Causality::Parameter => {
-                self.params_dirty = true;
-                self.v.dirty = true;
-                self.v.tracker = Tracker::default();
-                self.v.tracker_accepted = Tracker::default();
-                self.v.guess = None;
-                self.v.stage_guess = None;
-                self.clear_wear();
-            }
-            _ => self.v.dirty = true,
-        }
-    }
-
     /// The status of the current outputs: `Warning` while they are those of a quasi-static solve
     /// that did not converge (status bit 4; the warning with the miss was logged when the solve
     /// was made), else `Ok`. Every getter of an output and every step on them returns it.
@@ -1271,233 +1167,20 @@ impl Instance {
         }
     }
 
-    /// Before a getter: bring the outputs up to date with the inputs (direct feedthrough) if
-    /// any requested variable is an output.
-    fn refresh(
-        &mut self,
-        func: &str,
-        wants_output: bool,
-        wants_calculated: bool,
-    ) -> Result<Status, Status> {
-        let live = matches!(
-            self.v.state,
-            State::InitializationMode
-                | State::StepComplete
-                | State::EventMode
-                | State::ContinuousTimeMode
-        );
-        // the outputs are evaluated again only when an input or parameter was set since they were
-        // made: a restored state's outputs belong to its inputs, even in an instance whose model
-        // is still to be built (fmusim's restart), and an evaluation from the state's warm start
-        // need not repeat them bit for bit
-        if wants_output && live && self.v.dirty {
-            return self.evaluate(func);
-        }
-        if wants_output && live {
-            // outputs of an evaluation whose solve did not converge (warned when it was made)
-            return Ok(self.outputs_status());
-        }
-        // a calculated parameter (the wear grid) follows from the parameters alone: build the model
-        // (or report why it cannot be) before it is read
-        if wants_calculated && live && (self.params_dirty || self.evaluator.is_none()) {
-            self.ensure_model(func)?;
-        }
-        Ok(Status::Ok)
-    }
-
-    /// Before a getter of `ty`: the state allows it, every value reference is one of `ty`, and
-    /// the outputs are up to date if any is requested.
-    fn prepare_get(&mut self, func: &str, vrs: &[u32], ty: &str) -> Result<Status, Status> {
-        if !self.allowed(func, allowed::GET) {
-            return Err(Status::Error);
-        }
-        let (mut wants, mut calc) = (false, false);
-        for &vr in vrs {
-            let c = self.var_for(func, vr, ty)?.causality;
-            wants |= c == Causality::Output;
-            calc |= c == Causality::CalculatedParameter;
-        }
-        self.refresh(func, wants, calc)
-    }
-
-    /// fmi2GetReal.
-    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Status {
-        let status = match self.prepare_get("fmi2GetReal", vrs, "Real") {
-            Ok(s) => s,
-            Err(s) => return s,
-        };
-        for (o, &vr) in out.iter_mut().zip(vrs) {
-            *o = self.v.reals[self.index.slot(vr)];
-        }
-        status
-    }
-
-    /// fmi2GetInteger (Integers and Enumerations).
-    pub fn get_integer(&mut self, vrs: &[u32], out: &mut [i32]) -> Status {
-        let status = match self.prepare_get("fmi2GetInteger", vrs, "Integer") {
-            Ok(s) => s,
-            Err(s) => return s,
-        };
-        for (o, &vr) in out.iter_mut().zip(vrs) {
-            *o = self.v.ints[(vr - INT_VR.0) as usize];
-        }
-        status
-    }
-
-    /// fmi2GetBoolean: this FMU has no Boolean variable.
-    pub fn get_boolean(&mut self, vrs: &[u32]) -> Status {
-        const F: &str = "fmi2GetBoolean";
-        if !self.allowed(F, allowed::GET) {
-            return Status::Error;
-        }
-        match vrs.first() {
-            Some(vr) => self.error(
-                F,
-                &format!("value reference {vr} is not a Boolean variable: this FMU has none"),
-            ),
-            None => Status::Ok,
-        }
-    }
-
-    /// fmi2GetString: pointers valid until the value is set again or the instance is freed.
-    pub fn get_string(&mut self, vrs: &[u32], out: &mut [*const c_char]) -> Status {
-        const F: &str = "fmi2GetString";
-        if !self.allowed(F, allowed::GET) {
-            return Status::Error;
-        }
-        for &vr in vrs {
-            if let Err(s) = self.var_for(F, vr, "String") {
-                return s;
-            }
-        }
-        for (o, &vr) in out.iter_mut().zip(vrs) {
-            *o = self.v.strings[(vr - STR_VR.0) as usize].as_ptr();
-        }
-        Status::Ok
-    }
-
-    /// fmi2SetReal.
-    pub fn set_real(&mut self, vrs: &[u32], values: &[f64]) -> Status {
-        const F: &str = "fmi2SetReal";
-        if !self.allowed(F, allowed::SET) {
-            return Status::Error;
-        }
-        for &vr in vrs {
-            let v = match self.var_for(F, vr, "Real") {
-                Ok(v) => v,
-                Err(s) => return s,
-            };
-            if let Err(s) = self.check_settable(F, v) {
-                return s;
-            }
-        }
-        for (&vr, &x) in vrs.iter().zip(values) {
-            let k = self.index.slot(vr);
-            let c = self.vars[k].causality;
-            if self.v.reals[k].to_bits() != x.to_bits() {
-                self.v.reals[k] = x;
-                self.mark_set(c);
-            }
-        }
-        Status::Ok
-    }
-
-    /// fmi2SetInteger (Integers and Enumerations; an Enumeration value is checked here).
-    pub fn set_integer(&mut self, vrs: &[u32], values: &[i32]) -> Status {
-        const F: &str = "fmi2SetInteger";
-        if !self.allowed(F, allowed::SET) {
-            return Status::Error;
-        }
-        for (&vr, &x) in vrs.iter().zip(values) {
-            let v = match self.var_for(F, vr, "Integer") {
-                Ok(v) => v,
-                Err(s) => return s,
-            };
-            if let Err(s) = self.check_settable(F, v) {
-                return s;
-            }
-            if let Some(d) = INT_PARAMS.iter().find(|d| d.vr == vr) {
-                let mut p = Parameters::default();
-                if !(d.set)(&mut p, x) {
-                    let list = match d.kind {
-                        Some(k) => {
-                            let (_, _, items) = k.describe();
-                            let v: Vec<String> = items
-                                .iter()
-                                .enumerate()
-                                .map(|(i, it)| format!("{} = {}", i + 1, it.0))
-                                .collect();
-                            v.join(", ")
-                        }
-                        None => String::new(),
-                    };
-                    return self.error(
-                        F,
-                        &format!("{} = {x} is not one of its items ({list})", d.name),
-                    );
-                }
-            }
-        }
-        for (&vr, &x) in vrs.iter().zip(values) {
-            let c = self.vars[self.index.int[(vr - INT_VR.0) as usize] as usize].causality;
-            self.v.ints[(vr - INT_VR.0) as usize] = x;
-            self.mark_set(c);
-        }
-        Status::Ok
-    }
-
-    /// fmi2SetBoolean: this FMU has no Boolean variable.
-    pub fn set_boolean(&mut self, vrs: &[u32]) -> Status {
-        const F: &str = "fmi2SetBoolean";
-        if !self.allowed(F, allowed::SET) {
-            return Status::Error;
-        }
-        match vrs.first() {
-            Some(vr) => self.error(
-                F,
-                &format!("value reference {vr} is not a Boolean variable: this FMU has none"),
-            ),
-            None => Status::Ok,
-        }
-    }
-
-    /// fmi2SetString; `None` is a NULL pointer.
-    pub fn set_string(&mut self, vrs: &[u32], values: &[Option<&CStr>]) -> Status {
-        const F: &str = "fmi2SetString";
-        if !self.allowed(F, allowed::SET) {
-            return Status::Error;
-        }
-        for (&vr, x) in vrs.iter().zip(values) {
-            let v = match self.var_for(F, vr, "String") {
-                Ok(v) => v,
-                Err(s) => return s,
-            };
-            if let Err(s) = self.check_settable(F, v) {
-                return s;
-            }
-            if x.is_none() {
-                return self.error(F, &format!("value for {} is a NULL pointer", v.name));
-            }
-        }
-        for (&vr, x) in vrs.iter().zip(values) {
-            if let Some(s) = x {
-                self.v.strings[(vr - STR_VR.0) as usize] = CString::from(*s);
-                self.mark_set(Causality::Parameter);
-            }
-        }
-        Status::Ok
-    }
-
-    /// fmi2DoStep: outputs at t + h for the inputs held over the step; `distance` += speed · h.
+    /// DoStep: outputs at t + h for the inputs held over the step; `distance` += speed · h.
     pub fn do_step(&mut self, t: f64, h: f64) -> Status {
-        const F: &str = "fmi2DoStep";
+        const F: Call = Call::DoStep;
         if self.interface == Interface::ModelExchange {
             return self.error(
                 F,
-                "this is a model-exchange instance: the importer's integrator advances it (fmi2SetTime, fmi2CompletedIntegratorStep)",
+                &format!(
+                    "this is a model-exchange instance: the importer's integrator advances it ({}, {})",
+                    self.name(Call::SetTime),
+                    self.name(Call::CompletedIntegratorStep)
+                ),
             );
         }
-        if !self.allowed(F, allowed::STEP) {
+        if !self.allowed(F) {
             return Status::Error;
         }
         if !(h.is_finite() && h >= 0.0) {
@@ -1545,7 +1228,7 @@ impl Instance {
     /// The outputs evaluated at the current inputs if an input or parameter was set since they
     /// were made, else the model built (a restored state's outputs stand: see `refresh`). The
     /// status of the outputs.
-    fn up_to_date(&mut self, func: &str) -> Result<Status, Status> {
+    fn up_to_date(&mut self, func: Call) -> Result<Status, Status> {
         if self.v.dirty {
             self.evaluate(func)
         } else {
@@ -1560,7 +1243,7 @@ impl Instance {
     /// exchange: a completed integrator step, at its end point's inputs). A step that would take
     /// an accumulated output out of its documented range is refused before anything changes:
     /// time, distance and the accumulated wear stay as they were. Allocates nothing.
-    fn advance(&mut self, func: &str, t: f64, h: f64) -> Result<(), Status> {
+    fn advance(&mut self, func: Call, t: f64, h: f64) -> Result<(), Status> {
         let speed = self.v.reals[self.index.slot(VR_SPEED)];
         let distance = self.v.reals[self.index.slot(VR_DISTANCE)] + speed * h;
         let scale = self
@@ -1604,224 +1287,35 @@ impl Instance {
         self.check_output_ranges(func)
     }
 
-    /// FMI 3.0: the number of values the value references `vrs` of type `ty` hold (an array
-    /// its [`WEAR_POINTS`] elements, a scalar one); logs and fails on a value reference that is
-    /// not a variable of that type in the FMI 3.0 model description. Also tells whether an
-    /// output is among them.
-    pub fn fmi3_values(
-        &self,
-        func: &str,
-        vrs: &[u32],
-        ty: Fmi3Type,
-    ) -> Result<(usize, Wants), Status> {
-        let mut n = 0;
-        let mut output = Wants::default();
-        for &vr in vrs {
-            let found = match ty {
-                Fmi3Type::Float64 => match fmi3_array(vr) {
-                    Some((s, a)) => Some((self.arrays[s][a as usize], WEAR_POINTS)),
-                    None if vr < REAL_VR_END && !is_array_element(vr) => {
-                        let i = self.index.real[vr as usize];
-                        (i != NONE).then_some((i as usize, 1))
-                    }
-                    None => None,
-                },
-                Fmi3Type::Int32 | Fmi3Type::Int64 => {
-                    let i = (INT_VR.0..INT_VR.1)
-                        .contains(&vr)
-                        .then(|| self.index.int[(vr - INT_VR.0) as usize])
-                        .filter(|&i| i != NONE);
-                    i.filter(|&i| {
-                        matches!(
-                            (self.vars[i as usize].ty, ty),
-                            (VarType::Integer, Fmi3Type::Int32)
-                                | (VarType::Enumeration(_), Fmi3Type::Int64)
-                        )
-                    })
-                    .map(|i| (i as usize, 1))
-                }
-                Fmi3Type::String => (STR_VR.0..STR_VR.1)
-                    .contains(&vr)
-                    .then(|| self.index.string[(vr - STR_VR.0) as usize])
-                    .filter(|&i| i != NONE)
-                    .map(|i| (i as usize, 1)),
-                Fmi3Type::None => None,
-            };
-            match found {
-                Some((i, len)) => {
-                    n += len;
-                    output.output |= self.vars[i].causality == Causality::Output;
-                    output.calculated |= self.vars[i].causality == Causality::CalculatedParameter;
-                }
-                None if ty == Fmi3Type::None => {
-                    return Err(self.error(
-                        func,
-                        &format!("value reference {vr}: this FMU has no variable of this type"),
-                    ));
-                }
-                None => {
-                    return Err(self.error(
-                        func,
-                        &format!(
-                            "value reference {vr} is not a variable of type {} of this FMU",
-                            ty.name()
-                        ),
-                    ));
-                }
-            }
-        }
-        Ok((n, output))
-    }
-
-    /// FMI 3.0: check `nValues` against what the value references hold.
-    pub fn fmi3_count(
-        &self,
-        func: &str,
-        vrs: &[u32],
-        ty: Fmi3Type,
-        n_values: usize,
-    ) -> Result<Wants, Status> {
-        let (n, output) = self.fmi3_values(func, vrs, ty)?;
-        if n != n_values {
-            return Err(self.error(
-                func,
-                &format!(
-                    "nValues = {n_values}, but the {} value references hold {n} values (an array variable holds {WEAR_POINTS})",
-                    vrs.len()
-                ),
-            ));
-        }
-        Ok(output)
-    }
-
-    /// fmi3GetFloat64: scalars and whole arrays, `out.len()` the importer's `nValues`.
-    pub fn get_float64(&mut self, vrs: &[u32], out: &mut [f64]) -> Status {
-        const F: &str = "fmi3GetFloat64";
-        if !self.allowed(F, allowed::GET) {
-            return Status::Error;
-        }
-        let wants = match self.fmi3_count(F, vrs, Fmi3Type::Float64, out.len()) {
-            Ok(o) => o,
-            Err(s) => return s,
-        };
-        let status = match self.refresh(F, wants.output, wants.calculated) {
-            Ok(s) => s,
-            Err(s) => return s,
-        };
-        let mut k = 0;
-        for &vr in vrs {
-            let (first, len) = match fmi3_array(vr) {
-                Some((s, a)) => (self.arrays[s][a as usize], WEAR_POINTS),
-                None => (self.index.slot(vr), 1),
-            };
-            out[k..k + len].copy_from_slice(&self.v.reals[first..first + len]);
-            k += len;
-        }
-        status
-    }
-
-    /// fmi3SetFloat64 (no array is settable: they are outputs and calculated parameters).
-    pub fn set_float64(&mut self, vrs: &[u32], values: &[f64]) -> Status {
-        const F: &str = "fmi3SetFloat64";
-        if !self.allowed(F, allowed::SET) {
-            return Status::Error;
-        }
-        if let Err(s) = self.fmi3_count(F, vrs, Fmi3Type::Float64, values.len()) {
-            return s;
-        }
-        for &vr in vrs {
-            if let Some((s, a)) = fmi3_array(vr) {
-                let v = &self.vars[self.arrays[s][a as usize]];
-                let what = if v.causality == Causality::Output {
-                    "an output"
-                } else {
-                    "a calculated parameter"
-                };
-                let name = v.name.trim_end_matches("[1]").to_string();
-                return self.error(
-                    F,
-                    &format!(
-                        "array variable {name} (value reference {vr}) cannot be set: it is {what}"
-                    ),
-                );
-            }
-        }
-        self.set_real(vrs, values)
-    }
-
-    /// fmi3GetInt32 (the Integer variables) and fmi3GetInt64 (the Enumerations).
-    pub fn get_int(&mut self, vrs: &[u32], out: &mut [i64], ty: Fmi3Type) -> Status {
-        let f = ty.getter();
-        if !self.allowed(f, allowed::GET) {
-            return Status::Error;
-        }
-        let wants = match self.fmi3_count(f, vrs, ty, out.len()) {
-            Ok(o) => o,
-            Err(s) => return s,
-        };
-        let status = match self.refresh(f, wants.output, wants.calculated) {
-            Ok(s) => s,
-            Err(s) => return s,
-        };
-        for (o, &vr) in out.iter_mut().zip(vrs) {
-            *o = self.v.ints[(vr - INT_VR.0) as usize] as i64;
-        }
-        status
-    }
-
-    /// fmi3SetInt32 and fmi3SetInt64: as fmi2SetInteger, after the type and count checks; a
-    /// value beyond the 32-bit range is refused like any value that is not an item.
-    pub fn set_int(&mut self, vrs: &[u32], values: &[i64], ty: Fmi3Type) -> Status {
-        let f = ty.setter();
-        if !self.allowed(f, allowed::SET) {
-            return Status::Error;
-        }
-        if let Err(s) = self.fmi3_count(f, vrs, ty, values.len()) {
-            return s;
-        }
-        let mut narrow = Vec::with_capacity(values.len());
-        for (&vr, &x) in vrs.iter().zip(values) {
-            match i32::try_from(x) {
-                Ok(v) => narrow.push(v),
-                Err(_) => {
-                    let v = &self.vars[self.index.int[(vr - INT_VR.0) as usize] as usize];
-                    return self
-                        .error(f, &format!("{} = {x} lies outside its valid range", v.name));
-                }
-            }
-        }
-        self.set_integer(vrs, &narrow)
-    }
-
     /// The FMU's time (s).
     pub fn time(&self) -> f64 {
         self.v.time
     }
 
-    /// fmi2GetFMUstate.
+    /// GetFMUState: a copy of the instance's state.
     pub fn get_state(&self) -> Result<Snapshot, Status> {
-        if !self.allowed("fmi2GetFMUstate", allowed::ANY) {
+        if !self.allowed(Call::GetFMUState) {
             return Err(Status::Error);
         }
         Ok(self.v.clone())
     }
 
-    /// fmi2GetFMUstate into an existing snapshot.
+    /// GetFMUState into an existing snapshot.
     pub fn get_state_into(&self, s: &mut Snapshot) -> Status {
-        if !self.allowed("fmi2GetFMUstate", allowed::ANY) {
+        if !self.allowed(Call::GetFMUState) {
             return Status::Error;
         }
         s.clone_from(&self.v);
         Status::Ok
     }
 
-    /// fmi2SetFMUstate.
+    /// SetFMUState.
     pub fn set_state(&mut self, s: &Snapshot) -> Status {
-        if !self.allowed("fmi2SetFMUstate", allowed::ANY) {
+        if !self.allowed(Call::SetFMUState) {
             return Status::Error;
         }
         if let Err(e) = self.validate(s) {
-            return self.error("fmi2SetFMUstate", &e);
+            return self.error(Call::SetFMUState, &e);
         }
         let params_changed = REAL_PARAMS.iter().any(|d| {
             let k = self.index.slot(d.vr);
@@ -1838,7 +1332,7 @@ impl Instance {
         Status::Ok
     }
 
-    /// fmi2SerializeFMUstate's bytes.
+    /// SerializeFMUState's bytes.
     pub fn serialize(&self, s: &Snapshot) -> Vec<u8> {
         let mut b = Vec::with_capacity(4096);
         b.extend_from_slice(STATE_MAGIC);
@@ -1910,8 +1404,8 @@ impl Instance {
     /// Every value of a saved state within its range: each Real and Integer variable within its
     /// declared min/max (finite where none is declared), the times, the warm start and the patch
     /// tracker finite, the wear depths within [0, 1 m] and the rates ≥ 0, the distances within
-    /// the range of `distance`. A state that fails is refused (fmi2DeSerializeFMUstate,
-    /// fmi2SetFMUstate): restored, it would give outputs outside their ranges with fmi2OK.
+    /// the range of `distance`. A state that fails is refused (DeserializeFMUState,
+    /// SetFMUState): restored, it would give outputs outside their ranges with status OK.
     pub fn validate(&self, s: &Snapshot) -> Result<(), String> {
         let finite = |what: &dyn std::fmt::Display, x: f64| in_range(what, x, -f64::MAX, f64::MAX);
         finite(&"time", s.time)?;
@@ -1936,7 +1430,7 @@ impl Instance {
         if (s.me && s.state == State::StepComplete) || (!s.me && me_state) {
             return Err(format!(
                 "state {} in a state of the other interface: not a state this FMU saved (corrupted?)",
-                s.state.name()
+                (self.adapter.state_name)(s.state)
             ));
         }
         if s.me != (self.interface == Interface::ModelExchange) {
@@ -2018,7 +1512,7 @@ impl Instance {
         Ok(())
     }
 
-    /// fmi2DeSerializeFMUstate: a snapshot from bytes; the message says what is wrong.
+    /// DeserializeFMUState: a snapshot from bytes; the message says what is wrong.
     pub fn deserialize(&self, bytes: &[u8]) -> Result<Snapshot, String> {
         let mut r = Reader { b: bytes, at: 0 };
         if r.take(8)? != STATE_MAGIC {
@@ -2151,71 +1645,14 @@ impl Instance {
         Ok(s)
     }
 
-    /// fmi2GetRealStatus(fmi2LastSuccessfulTime).
+    /// The time of the last successful step (FMI 2.0's fmi2LastSuccessfulTime, FMI 3.0's
+    /// `lastSuccessfulTime` of fmi3DoStep).
     pub fn last_successful_time(&self) -> f64 {
         self.v.time
     }
 }
 
-/// The FMI 3.0 variable types, for the type checks of the FMI 3.0 getters and setters.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Fmi3Type {
-    /// Float64: the Real variables, the wear arrays as whole arrays.
-    Float64,
-    /// Int32: the Integer variables.
-    Int32,
-    /// Int64: the Enumerations (FMI 3.0 reads and writes them as Int64).
-    Int64,
-    /// String.
-    String,
-    /// A type this FMU has no variable of (Float32, Int8 … UInt64, Boolean, Binary, Clock).
-    None,
-}
-
-impl Fmi3Type {
-    /// The type's name in messages.
-    pub fn name(self) -> &'static str {
-        match self {
-            Fmi3Type::Float64 => "Float64",
-            Fmi3Type::Int32 => "Int32",
-            Fmi3Type::Int64 => "Int64 (an Enumeration)",
-            Fmi3Type::String => "String",
-            Fmi3Type::None => "(none)",
-        }
-    }
-    fn getter(self) -> &'static str {
-        match self {
-            Fmi3Type::Int64 => "fmi3GetInt64",
-            _ => "fmi3GetInt32",
-        }
-    }
-    fn setter(self) -> &'static str {
-        match self {
-            Fmi3Type::Int64 => "fmi3SetInt64",
-            _ => "fmi3SetInt32",
-        }
-    }
-}
-
-/// The FMI 3.0 array variable a value reference names: wheel s and array a. In FMI 3.0 an array
-/// is one variable with the value reference of its (unused) element 0 in the FMI 2.0 block,
-/// `10000 + 10000·s + 1000·a`.
-pub fn fmi3_array(vr: u32) -> Option<(usize, u32)> {
-    if !(10000..REAL_VR_END).contains(&vr) || vr % 1000 != 0 {
-        return None;
-    }
-    let s = (vr / 10000 - 1) as usize;
-    let a = (vr % 10000) / 1000;
-    (s < 2 && (a as usize) < WearArray::ALL.len()).then_some((s, a))
-}
-
-/// Whether `vr` is an element of an array (FMI 2.0's scalar `S.wearDepth[i]`), not a variable
-/// of the FMI 3.0 description.
-pub fn is_array_element(vr: u32) -> bool {
-    (10000..REAL_VR_END).contains(&vr) && vr % 1000 != 0
-}
-
-/// The name part of a worn profile: "update k after d m".
+/// Reads a serialised state.
 struct Reader<'a> {
     b: &'a [u8],
     at: usize,

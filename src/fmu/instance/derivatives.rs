@@ -23,8 +23,9 @@
 //! derivatives are 0.
 #![deny(unsafe_code)]
 
-use super::{Instance, Status, allowed};
+use super::{Instance, Status, Wants};
 use crate::boundary::variables::{Causality, INPUTS, InputDef};
+use crate::fmu::adapter::{Call, ValueType, View};
 use crate::model::STATUS_NOT_CONVERGED;
 
 /// The absolute difference step of an input with `unit` (see the module docs).
@@ -44,13 +45,13 @@ impl Instance {
     /// into `out`.
     pub fn directional_derivative(
         &mut self,
-        func: &str,
         unknowns: &[u32],
         knowns: &[u32],
         seed: &[f64],
         out: &mut [f64],
     ) -> Status {
-        if !self.allowed(func, allowed::INIT | allowed::RUNNING | allowed::TERMINATED) {
+        let func = Call::GetDirectionalDerivative;
+        if !self.allowed(func) {
             return Status::Error;
         }
         let mut defs: [Option<&'static InputDef>; INPUTS.len()] = [None; INPUTS.len()];
@@ -79,10 +80,12 @@ impl Instance {
                 }
             }
         }
+        // the unknowns are the table's Real outputs, by their value references in the table
+        // (whatever the adapter's description calls a variable)
         for &vr in unknowns {
-            let c = match self.var_for(func, vr, "Real") {
-                Ok(v) => v.causality,
-                Err(s) => return s,
+            let c = match self.find(&View::TABLE, vr, ValueType::Float64) {
+                Some((i, _)) => self.vars[i].causality,
+                None => return self.not_of_type(func, &View::TABLE, vr, ValueType::Float64),
             };
             if c != Causality::Output {
                 return self.error(
@@ -91,7 +94,11 @@ impl Instance {
                 );
             }
         }
-        let mut status = match self.refresh(func, true, false) {
+        let outputs = Wants {
+            output: true,
+            calculated: false,
+        };
+        let mut status = match self.refresh(func, outputs) {
             Ok(s) => s,
             Err(s) => return s,
         };
@@ -143,7 +150,7 @@ impl Instance {
                     self.log(
                         Status::Discard,
                         super::LOG_WARNING,
-                        &format!("{func}: {msg}"),
+                        &format!("{}: {msg}", self.name(func)),
                     );
                     return Status::Discard;
                 }
@@ -169,7 +176,8 @@ impl Instance {
                 Status::Warning,
                 super::LOG_WARNING,
                 &format!(
-                    "{func}: a quasi-static solve at the perturbed inputs did not converge: the derivatives hold to the solve's tolerance only"
+                    "{}: a quasi-static solve at the perturbed inputs did not converge: the derivatives hold to the solve's tolerance only",
+                    self.name(func)
                 ),
             );
         }

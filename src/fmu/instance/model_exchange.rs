@@ -1,4 +1,5 @@
-//! Model exchange on the one instance (FMI 2.0 and FMI 3.0 adapters call these).
+//! Model exchange on the one instance (the FMI 2.0 and FMI 3.0 adapters call these; the calls
+//! are named here by their [`Call`]).
 //!
 //! # The contact as a force element
 //! The contact forces are algebraic in the kinematic inputs: the FMU has no continuous states
@@ -7,7 +8,7 @@
 //! feedthrough), exactly as a co-simulation instance evaluates them at a communication point.
 //!
 //! # Wear and distance: at completed integrator steps
-//! They accumulate in `fmi2CompletedIntegratorStep`, over the step from the last completed one,
+//! They accumulate in CompletedIntegratorStep, over the step from the last completed one,
 //! at the step's end point (the inputs the importer set last, which an integrator sets to the
 //! accepted solution): `distance += V·Δt` and depth += δ_rev·|ω|·Δt/2π·wearScale. That is the
 //! right-point rule of the co-simulation step's left-point rule (which uses the inputs held over
@@ -19,13 +20,14 @@
 //!
 //! # Profile updates: events
 //! When a completed step makes a profile update due (`profileUpdate`, by distance or depth),
-//! `fmi2CompletedIntegratorStep` asks for event mode (`enterEventMode = fmi2True`);
-//! `fmi2NewDiscreteStates` (FMI 3.0: `fmi3UpdateDiscreteStates`) makes the update, and the outputs
-//! jump to those of the worn wheels. An importer that ignores the request gets the update at its
+//! CompletedIntegratorStep asks for event mode (`enterEventMode = true`); UpdateDiscreteStates
+//! (`fmi2NewDiscreteStates`, `fmi3UpdateDiscreteStates`) makes the update, and the outputs jump
+//! to those of the worn wheels. An importer that ignores the request gets the update at its
 //! next event.
 #![deny(unsafe_code)]
 
-use super::{Instance, Interface, State, Status, allowed};
+use super::{Instance, Interface, State, Status};
+use crate::fmu::adapter::{Call, Func};
 
 /// What an event-mode update tells the importer (`fmi2EventInfo`, the out-arguments of
 /// `fmi3UpdateDiscreteStates`).
@@ -49,14 +51,9 @@ impl Instance {
         self.interface
     }
 
-    /// The instantiation function of this instance's standard and interface (for messages).
-    pub fn instantiate_name(&self) -> &'static str {
-        self.adapter.instantiate(self.interface)
-    }
-
-    /// A model-exchange function on this instance: logs and refuses if it is a co-simulation one
-    /// or the state does not allow `func`.
-    pub fn model_exchange(&self, func: &str, mask: u8) -> bool {
+    /// A model-exchange function of the adapter's own on this instance: logs and refuses if it
+    /// is a co-simulation one or the state is not one of `mask`.
+    pub fn model_exchange_in(&self, func: impl Func, mask: u8) -> bool {
         if self.interface != Interface::ModelExchange {
             self.error(
                 func,
@@ -64,15 +61,21 @@ impl Instance {
             );
             return false;
         }
-        self.allowed(func, mask)
+        self.allowed_in(func, mask)
     }
 
-    /// fmi2SetTime: the time of the next evaluations: not before the completed step before the
+    /// A model-exchange operation: as [`Instance::model_exchange_in`] in the states the adapter
+    /// allows `call` in.
+    fn model_exchange(&self, call: Call) -> bool {
+        self.model_exchange_in(call, (self.adapter.allowed)(call))
+    }
+
+    /// SetTime: the time of the next evaluations: not before the completed step before the
     /// last one (FMI 2.0 §3.2.3, FMI 3.0 `fmi3SetTime`: an integrator may go back within its last
     /// step), to a round-off of 1e-9 relative.
     pub fn set_time(&mut self, t: f64) -> Status {
-        const F: &str = "fmi2SetTime";
-        if !self.model_exchange(F, allowed::EVENT | allowed::CONT) {
+        const F: Call = Call::SetTime;
+        if !self.model_exchange(F) {
             return Status::Error;
         }
         // an importer's sum of steps may fall short of a completed time by round-off
@@ -91,10 +94,10 @@ impl Instance {
         Status::Ok
     }
 
-    /// fmi2EnterEventMode: the wear and distance accumulated up to the event's time.
+    /// EnterEventMode: the wear and distance accumulated up to the event's time.
     pub fn enter_event_mode(&mut self) -> Status {
-        const F: &str = "fmi2EnterEventMode";
-        if !self.model_exchange(F, allowed::EVENT | allowed::CONT) {
+        const F: Call = Call::EnterEventMode;
+        if !self.model_exchange(F) {
             return Status::Error;
         }
         if self.v.state == State::ContinuousTimeMode {
@@ -106,11 +109,11 @@ impl Instance {
         self.outputs_status()
     }
 
-    /// fmi2NewDiscreteStates: a pending profile update is made (the outputs are those of the
+    /// UpdateDiscreteStates: a pending profile update is made (the outputs are those of the
     /// worn wheels from the next getter on).
     pub fn new_discrete_states(&mut self) -> Result<EventInfo, Status> {
-        const F: &str = "fmi2NewDiscreteStates";
-        if !self.model_exchange(F, allowed::EVENT) {
+        const F: Call = Call::UpdateDiscreteStates;
+        if !self.model_exchange(F) {
             return Err(Status::Error);
         }
         if self.v.update_pending {
@@ -121,21 +124,21 @@ impl Instance {
         Ok(EventInfo::default())
     }
 
-    /// fmi2EnterContinuousTimeMode.
+    /// EnterContinuousTimeMode.
     pub fn enter_continuous_time_mode(&mut self) -> Status {
-        const F: &str = "fmi2EnterContinuousTimeMode";
-        if !self.model_exchange(F, allowed::EVENT) {
+        const F: Call = Call::EnterContinuousTimeMode;
+        if !self.model_exchange(F) {
             return Status::Error;
         }
         self.v.state = State::ContinuousTimeMode;
         Status::Ok
     }
 
-    /// fmi2CompletedIntegratorStep: the wear and distance of the step accumulated at its end
+    /// CompletedIntegratorStep: the wear and distance of the step accumulated at its end
     /// point; `Ok(true)` asks for event mode (a profile update is due).
     pub fn completed_integrator_step(&mut self) -> Result<(Status, bool), Status> {
-        const F: &str = "fmi2CompletedIntegratorStep";
-        if !self.model_exchange(F, allowed::CONT) {
+        const F: Call = Call::CompletedIntegratorStep;
+        if !self.model_exchange(F) {
             return Err(Status::Error);
         }
         let status = self.complete_to_now(F)?;
@@ -146,7 +149,7 @@ impl Instance {
     }
 
     /// Accumulate from the last completed step to the current time, at the current inputs.
-    pub(super) fn complete_to_now(&mut self, func: &str) -> Result<Status, Status> {
+    pub(super) fn complete_to_now(&mut self, func: Call) -> Result<Status, Status> {
         let status = self.up_to_date(func)?;
         // the accepted point's warm start and patch numbering start the evaluations up to the
         // next one
@@ -162,9 +165,10 @@ impl Instance {
         Ok(status)
     }
 
-    /// The continuous-state functions with nx = 0: fmi2OK for an empty array, else an error.
-    pub fn no_continuous_states(&self, func: &str, mask: u8, n: usize, what: &str) -> Status {
-        if !self.model_exchange(func, mask) {
+    /// The continuous-state functions with nx = 0 (the adapter's own, in the states `mask`): `Ok`
+    /// for an empty array, else an error.
+    pub fn no_continuous_states(&self, func: impl Func, mask: u8, n: usize, what: &str) -> Status {
+        if !self.model_exchange_in(func, mask) {
             return Status::Error;
         }
         if n != 0 {
