@@ -54,7 +54,7 @@ fn evaluate(bencher: divan::Bencher, (name, wear): (&str, bool)) {
         k += 1;
         let st = bench_state(k);
         let r = ev.evaluate(&st, guess).expect("an accepted state");
-        guess = ev.guess_after(&st, &r);
+        guess = ev.guess_after(&st, &r, guess.as_ref());
         r.wheels[0].force[2]
     });
 }

@@ -43,7 +43,7 @@ fn main() {
         match ev.evaluate(&st, guess) {
             Ok(r) => {
                 acc += r.wheels[0].force[2];
-                guess = ev.guess_after(&st, &r);
+                guess = ev.guess_after(&st, &r, guess.as_ref());
             }
             Err(e) => {
                 eprintln!("{}", e.message(false));

@@ -69,11 +69,13 @@ fn state(scenario: &str, k: u64) -> WrwState {
 
 /// One evaluation as the FMU makes it: warm, repeated cold if the warm one did not converge.
 fn step(ev: &mut Evaluator, st: &WrwState, guess: &mut Option<Guess>) -> WrwResult {
-    let mut r = ev.evaluate(st, *guess).expect("evaluation");
-    if guess.is_some() && r.status & STATUS_NOT_CONVERGED != 0 {
+    let mut used = *guess;
+    let mut r = ev.evaluate(st, used).expect("evaluation");
+    if used.is_some() && r.status & STATUS_NOT_CONVERGED != 0 {
+        used = None;
         r = ev.evaluate(st, None).expect("evaluation");
     }
-    *guess = ev.guess_after(st, &r);
+    *guess = ev.guess_after(st, &r, used.as_ref());
     r
 }
 

@@ -280,7 +280,7 @@ fn warm_starts_do_not_depend_on_the_sweep_direction() {
             let mut st = default_state();
             st.y = y * 1e-3;
             let r = ev.evaluate(&st, g).unwrap();
-            let g = ev.guess_after(&st, &r);
+            let g = ev.guess_after(&st, &r, g.as_ref());
             ([r.wheels[0].force, r.wheels[1].force], r.status, g)
         };
         let mut g = None;

@@ -16,7 +16,7 @@ use super::variables::{INPUTS, INT_PARAMS, REAL_PARAMS, WEAR_POINTS};
 use crate::geometry::{Assembly, Pose, RailDisplacement, Track, Wheelset};
 use crate::model::{
     ContactModel, Inputs, LoadMode, OmegaMode, RigidSlip, STATUS_CLAMPED, STATUS_NOT_CONVERGED,
-    Settings, WearGridSpec, WheelsetModel,
+    Settings, WearGridSpec, WheelsetModel, load_pose_shift,
 };
 use crate::normal::Elastic;
 use crate::profile::readers::resolve_profile;
@@ -624,7 +624,24 @@ pub struct Guess {
     pub stiffness: [f64; 2],
     /// See `loads`.
     pub arms: [f64; 2],
+    /// The lateral input of that solve, [`lateral_input`] (m): the next solve's start moves by
+    /// `slope` times its change.
+    pub lateral: f64,
+    /// The solution's z (m/m) and roll (rad/m) against the lateral input, a secant through the
+    /// last two solves less what their loads' change moved (0 after a cold solve).
+    pub slope: [f64; 2],
 }
+
+/// The lateral input the rigid wheelset's pose depends on beyond its loads: the wheelset's
+/// lateral position relative to the mean of its rails' (m). Where the wheel and rail profiles
+/// meet, and so how high the wheelset rides at its loads, follows it.
+pub fn lateral_input(st: &WrwState) -> f64 {
+    st.y - 0.5 * (st.rail[0].y + st.rail[1].y)
+}
+
+/// The largest change of the lateral input over which the secant of [`Guess::slope`] is taken
+/// and applied (m).
+const SLOPE_REACH: f64 = 1e-3;
 
 /// Shortest wear grid (m of lateral profile coordinate).
 pub const MIN_WEAR_GRID_M: f64 = 0.001;
@@ -860,7 +877,33 @@ impl Evaluator {
 
     /// Where the next evaluation's quasi-static solves start after `r`, the result of evaluating
     /// `st` (or `None` if `r` did not converge: a start from the inputs is better).
-    pub fn guess_after(&self, st: &WrwState, r: &WrwResult) -> Option<Guess> {
+    ///
+    /// `prev` is the warm start the evaluation started from: with it the pose's slope against
+    /// the lateral input is taken ([`Guess::slope`]), so that a wheelset that moves sideways starts
+    /// its next solve where the pose will be, and its first evaluation meets the loads.
+    pub fn guess_after(&self, st: &WrwState, r: &WrwResult, prev: Option<&Guess>) -> Option<Guess> {
+        let lateral = lateral_input(st);
+        let w = &self.model.result().wheels;
+        let slope = match prev {
+            Some(p) if self.model.settings().normal_model().warm_load_start => {
+                let dq = lateral - p.lateral;
+                if dq.abs() > 1e-10 && dq.abs() <= SLOPE_REACH {
+                    // what the loads' change moved (the core's warm start), mm and rad
+                    let (lz, lr) = load_pose_shift(&st.load, &p.loads, &p.stiffness, &p.arms)
+                        .unwrap_or((0.0, 0.0));
+                    let sz = ((r.solved_z - st.z) - (p.z - p.z_input) - 1e-3 * lz) / dq;
+                    let sr = ((r.solved_roll - st.roll) - (p.roll - p.roll_input) - lr) / dq;
+                    if sz.is_finite() && sr.is_finite() && sz.abs() <= 1.0 && sr.abs() <= 10.0 {
+                        [sz, sr]
+                    } else {
+                        [0.0; 2]
+                    }
+                } else {
+                    p.slope
+                }
+            }
+            _ => [0.0; 2],
+        };
         (r.status & STATUS_NOT_CONVERGED == 0).then_some(Guess {
             z: r.solved_z,
             roll: r.solved_roll,
@@ -877,10 +920,9 @@ impl Evaluator {
                 let w = &self.model.result().wheels;
                 [w[0].stiffness, w[1].stiffness]
             },
-            arms: {
-                let w = &self.model.result().wheels;
-                [w[0].arm, w[1].arm]
-            },
+            arms: [w[0].arm, w[1].arm],
+            lateral,
+            slope,
         })
     }
 
@@ -954,8 +996,14 @@ impl Evaluator {
         if let Some(g) = guess {
             if warm_load && mode == LoadMode::RigidWheelset && g.z.is_finite() && g.roll.is_finite()
             {
-                // the last solution, moved with the inputs since
-                let (dz, droll) = (st.z - g.z_input, st.roll - g.roll_input);
+                // the last solution, moved with the inputs since (the lateral one by the
+                // pose's slope against it)
+                let dq = lateral_input(st) - g.lateral;
+                let dq = if dq.abs() <= SLOPE_REACH { dq } else { 0.0 };
+                let (dz, droll) = (
+                    st.z - g.z_input + g.slope[0] * dq,
+                    st.roll - g.roll_input + g.slope[1] * dq,
+                );
                 let (dz, droll) = if dz.is_finite() && droll.is_finite() {
                     (dz, droll)
                 } else {

@@ -295,7 +295,7 @@ const STATE_MAGIC: &[u8; 8] = b"WRWFMU2\0";
 /// the loads, stiffnesses and arms that predict the next pose; 5 since it ends with a checksum.
 /// 6 since model exchange: the new states, the interface, the times the accumulation reached,
 /// the stage warm start and patch tracking, a pending update.
-const STATE_VERSION: u32 = 6;
+const STATE_VERSION: u32 = 7;
 
 /// FNV-1a (64 bit) of `bytes`: the checksum a serialised state ends with. Every step is a
 /// bijection of the hash, so a change of any one byte is always detected; any other corruption
@@ -315,6 +315,15 @@ fn in_range(what: &dyn std::fmt::Display, x: f64, lo: f64, hi: f64) -> Result<()
             "{what} = {x} lies outside its range [{lo}, {hi}]: not a state this FMU saved (corrupted?)"
         ))
     }
+}
+
+/// Whether every value of `xs` lies in [lo, hi] (NaN does not): a branch-free count of the
+/// values outside, which the compiler vectorises.
+fn within(xs: &[f64], lo: f64, hi: f64) -> bool {
+    xs.iter()
+        .map(|&x| !((x >= lo) & (x <= hi)) as usize)
+        .sum::<usize>()
+        == 0
 }
 
 /// The index of each value reference in the variable table, per type. A Real's value lives at
@@ -393,9 +402,11 @@ pub struct Instance {
     wheels_dirty: bool,
     /// [`array_slots`].
     arrays: [[usize; 6]; 2],
-    /// The Real outputs and their documented ranges: runs of consecutive slots with one range,
-    /// (slots, min, max).
-    ranges: Vec<(std::ops::Range<usize>, f64, f64)>,
+    /// The Real outputs and their documented ranges: runs of consecutive slots with one range
+    /// and one kind, (slots, min, max, evaluated): `evaluated` runs are written by an evaluation
+    /// (direct feedthrough), the others only by a step (the sums over the steps: distance, the
+    /// accumulated wear), so each is checked after what writes it.
+    ranges: Vec<(std::ops::Range<usize>, f64, f64, bool)>,
     /// Everything an FMU state saves.
     v: Snapshot,
 }
@@ -429,7 +440,7 @@ impl Instance {
         let arrays = array_slots(&index);
         let n_vars = vars.len();
         // runs of consecutive outputs with one range (the wear arrays are 201 values each)
-        let mut ranges: Vec<(std::ops::Range<usize>, f64, f64)> = Vec::new();
+        let mut ranges: Vec<(std::ops::Range<usize>, f64, f64, bool)> = Vec::new();
         for (k, v) in vars.iter().enumerate() {
             if v.causality != Causality::Output || v.ty != VarType::Real {
                 continue;
@@ -438,9 +449,12 @@ impl Instance {
                 v.min.unwrap_or(f64::NEG_INFINITY),
                 v.max.unwrap_or(f64::INFINITY),
             );
+            let evaluated = v.dependence.feedthrough();
             match ranges.last_mut() {
-                Some((run, a, b)) if run.end == k && *a == lo && *b == hi => run.end = k + 1,
-                _ => ranges.push((k..k + 1, lo, hi)),
+                Some((run, a, b, e)) if run.end == k && *a == lo && *b == hi && *e == evaluated => {
+                    run.end = k + 1
+                }
+                _ => ranges.push((k..k + 1, lo, hi, evaluated)),
             }
         }
         let mut inst = Instance {
@@ -1030,14 +1044,16 @@ impl Instance {
         let Some(ev) = self.evaluator.as_mut() else {
             return Err(self.error(func, "no model"));
         };
-        let mut res = ev.evaluate(&st, self.v.guess);
-        if self.v.guess.is_some() && matches!(&res, Ok(r) if r.status & STATUS_NOT_CONVERGED != 0) {
+        let mut used = self.v.guess;
+        let mut res = ev.evaluate(&st, used);
+        if used.is_some() && matches!(&res, Ok(r) if r.status & STATUS_NOT_CONVERGED != 0) {
+            used = None;
             res = ev.evaluate(&st, None);
         }
         match res {
             Ok(r) => {
                 let per_wheel = ev.params().normal_mode;
-                let next = ev.guess_after(&st, &r);
+                let next = ev.guess_after(&st, &r, used.as_ref());
                 if self.v.state == State::ContinuousTimeMode {
                     self.v.stage_guess = next;
                 } else {
@@ -1046,7 +1062,7 @@ impl Instance {
                 }
                 self.write_outputs(&r);
                 self.write_wear_of_evaluation(r.solved_omega);
-                self.check_output_ranges(func)?;
+                self.check_output_ranges(func, true)?;
                 self.v.dirty = false;
                 if r.status & STATUS_NOT_CONVERGED != 0 {
                     let msg = not_converged_message(self.v.time, &st, &r, per_wheel);
@@ -1068,15 +1084,15 @@ impl Instance {
     /// Every Real output within its documented range (the model description's min/max): one
     /// outside it (or NaN) means the state lies beyond the model's validity, and it is refused
     /// (state Error) rather than reported. Allocates nothing unless it fails.
-    fn check_output_ranges(&mut self, func: Call) -> Result<(), Status> {
+    fn check_output_ranges(&mut self, func: Call, evaluated: bool) -> Result<(), Status> {
         // a branch-free pass over each run (vectorised); the value at fault is looked for only
         // when a run fails (NaN fails both comparisons)
         let reals = &self.v.reals;
-        let Some((run, lo, hi)) = self.ranges.iter().find(|(run, lo, hi)| {
-            !reals[run.clone()]
-                .iter()
-                .fold(true, |ok, &x| ok & (x >= *lo) & (x <= *hi))
-        }) else {
+        let Some((run, lo, hi, _)) = self
+            .ranges
+            .iter()
+            .find(|(run, lo, hi, e)| *e == evaluated && !within(&reals[run.clone()], *lo, *hi))
+        else {
             return Ok(());
         };
         let (lo, hi) = (*lo, *hi);
@@ -1284,7 +1300,7 @@ impl Instance {
         }
         self.v.reals[self.index.slot(VR_DISTANCE)] = distance;
         self.accumulate_wear(speed, h);
-        self.check_output_ranges(func)
+        self.check_output_ranges(func, false)
     }
 
     /// The FMU's time (s).
@@ -1449,8 +1465,9 @@ impl Instance {
         }
         in_range(&"the last status", s.last_status as f64, 0.0, 65535.0)?;
         for g in s.guess.iter().chain(&s.stage_guess) {
-            let all = [g.z, g.roll, g.omega, g.z_input, g.roll_input]
+            let all = [g.z, g.roll, g.omega, g.z_input, g.roll_input, g.lateral]
                 .into_iter()
+                .chain(g.slope)
                 .chain(g.creep_vertical)
                 .chain(g.root_gain)
                 .chain(g.loads)
@@ -1691,8 +1708,6 @@ impl<'a> Reader<'a> {
     }
 }
 
-/// The warning of a quasi-static solve that did not converge: how far each wheel's vertical force
-/// is from its load (load modes), or that the free-rolling ω was not found.
 /// A warm start in a serialised state: a flag, then its fields (zeros when absent).
 fn write_guess(b: &mut Vec<u8>, g: &Option<Guess>) {
     b.push(g.is_some() as u8);
@@ -1713,6 +1728,9 @@ fn write_guess(b: &mut Vec<u8>, g: &Option<Guess>) {
         g.stiffness[1],
         g.arms[0],
         g.arms[1],
+        g.lateral,
+        g.slope[0],
+        g.slope[1],
     ] {
         b.extend_from_slice(&x.to_bits().to_le_bytes());
     }
@@ -1728,6 +1746,8 @@ fn read_guess(r: &mut Reader) -> Result<Option<Guess>, String> {
     let loads = [r.f64()?, r.f64()?];
     let stiffness = [r.f64()?, r.f64()?];
     let arms = [r.f64()?, r.f64()?];
+    let lateral = r.f64()?;
+    let slope = [r.f64()?, r.f64()?];
     Ok(has.then_some(Guess {
         z,
         roll,
@@ -1739,9 +1759,13 @@ fn read_guess(r: &mut Reader) -> Result<Option<Guess>, String> {
         loads,
         stiffness,
         arms,
+        lateral,
+        slope,
     }))
 }
 
+/// The warning of a quasi-static solve that did not converge: how far each wheel's vertical force
+/// is from its load (load modes), or that the free-rolling ω was not found.
 fn not_converged_message(
     t: f64,
     st: &WrwState,

@@ -45,21 +45,11 @@ impl WheelsetModel {
         let mut pose = inp.pose;
         if mode == LoadMode::RigidWheelset {
             // warm: move the start pose by the approaches the change of the loads needs
-            let k = inp.stiffness;
-            let (al, ar) = (inp.arms[0], inp.arms[1]);
-            if k.iter().all(|&k| k.is_finite() && k > 0.0)
-                && (al + ar).is_finite()
-                && (al + ar).abs() >= 100.0
+            if let Some((dz, droll)) =
+                load_pose_shift(&inp.loads, &inp.prev_loads, &inp.stiffness, &inp.arms)
             {
-                let d = [
-                    (inp.loads[0] - inp.prev_loads[0]) / k[0],
-                    (inp.loads[1] - inp.prev_loads[1]) / k[1],
-                ];
-                if d.iter().all(|v| v.is_finite() && v.abs() < 0.1) {
-                    let dphi = (d[1] - d[0]) / (al + ar);
-                    pose.z += -d[0] - dphi * al;
-                    pose.roll += dphi;
-                }
+                pose.z += dz;
+                pose.roll += droll;
             }
         }
         let mut omega = inp.kin.omega;
@@ -279,4 +269,33 @@ impl WheelsetModel {
         }
         &self.result
     }
+}
+
+/// The warm start's move of the rigid wheelset's pose for a change of the wheel loads from
+/// `prev_loads` to `loads` (N): each wheel's approach d_i = ΔN_i / k_i (k its stiffness dF_z/dd at
+/// the last solution, N/mm), carried out by the pose Newton's step with the effective arms
+/// `arms` (mm): (dz in mm, droll in rad). `None` where the last solution gives no stiffness or
+/// arms, or the change is not small (≥ 0.1 mm).
+pub(crate) fn load_pose_shift(
+    loads: &[f64; 2],
+    prev_loads: &[f64; 2],
+    stiffness: &[f64; 2],
+    arms: &[f64; 2],
+) -> Option<(f64, f64)> {
+    let (al, ar) = (arms[0], arms[1]);
+    if !(stiffness.iter().all(|&k| k.is_finite() && k > 0.0)
+        && (al + ar).is_finite()
+        && (al + ar).abs() >= 100.0)
+    {
+        return None;
+    }
+    let d = [
+        (loads[0] - prev_loads[0]) / stiffness[0],
+        (loads[1] - prev_loads[1]) / stiffness[1],
+    ];
+    if !d.iter().all(|v| v.is_finite() && v.abs() < 0.1) {
+        return None;
+    }
+    let dphi = (d[1] - d[0]) / (al + ar);
+    Some((-d[0] - dphi * al, dphi))
 }
