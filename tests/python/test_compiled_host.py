@@ -1,8 +1,9 @@
 """The vehicle run's compiled host (vehicle_host/, target/release/wrw_vehicle) against the Python
 co-simulation it compiles (`cosim.CoSimulation` with the `rk4` integrator): the same car, coupling,
-track and FMUs, so the recorded rows must agree to rounding (measured: 5e-11 relative on straight
-track over 100 m; 5e-6 on the curve, where numpy's and Rust's cos and the order of a few sums
-differ); and the curved track's quasi-static balance: in the full curve the rails carry the car's
+track and FMUs, so the recorded rows must agree to rounding, or to the FMU's load tolerance where a
+rounding difference flips a solve's acceptance (measured: ≤ 1e-7 relative on straight track over
+100 m, 1.2e-6 in one wheelset's F_z; 5e-6 on the curve, where numpy's and Rust's cos and the order
+of a few sums differ); and the curved track's quasi-static balance: in the full curve the rails carry the car's
 uncompensated lateral force, Σ F_y = M a_nc (measured within 0.7 %)."""
 
 import numpy as np
@@ -48,11 +49,23 @@ def test_the_compiled_host_is_the_python_cosimulation_on_straight_track():
     cfg = cosim.RunConfig(distance=100.0, step=1e-3, integrator="rk4", record_every=1)
     host, py = _both(_track(100.0, cfg, params), cfg, params)
     assert host.columns == py.columns
-    rel, col = _max_rel(host, py)
-    # rounding only: the matrix products' order (numpy's BLAS against plain sums)
-    assert rel < 1e-8, f"{col}: {rel}"
+    # rounding (the matrix products' order: numpy's BLAS against plain sums), and where a rounding
+    # difference of the inputs flips whether an FMU's load solve accepts its pose at the first
+    # geometry or after a second (the warm start that follows the lateral input), the solve's
+    # tolerance: F_z within 2e-6 of the load (loadTolerance); measured 1.2e-6 in F_z at 71 of 1200
+    # rows of one wheelset, ≤ 1e-7 in every other column, 4e-8 in the wear
+    fz = [k for k, c in enumerate(host.columns) if ".Fz." in c]
+    rest = [k for k in range(len(host.columns)) if k not in fz]
+    n = len(py.data)
+    assert len(host.data) == n
+    scale = np.maximum(np.abs(host.data).max(axis=0), 1e-12)
+    rel = np.abs(host.data - py.data).max(axis=0) / scale
+    k = fz[int(np.argmax(rel[fz]))]
+    assert rel[k] < 2e-6, f"{host.columns[k]}: {rel[k]}"
+    k = rest[int(np.argmax(rel[rest]))]
+    assert rel[k] < 1e-6, f"{host.columns[k]}: {rel[k]}"
     dw = np.abs(host.info["wear_depth"] - py.info["wear_depth"]).max() / np.abs(py.info["wear_depth"]).max()
-    assert dw < 1e-8, dw
+    assert dw < 1e-6, dw
 
 
 def test_the_compiled_host_is_the_python_cosimulation_on_a_curve_and_balances_it():
