@@ -54,6 +54,8 @@ from .vehicle import N_WS, VehicleModel, VehicleParams
 ROOT = cosim.ROOT
 WRW = ROOT / "target" / "release" / "wrw"
 SPEED_KMH = 300.0
+#: How the FMU's refusal of a flange that has climbed its rail reads (src/boundary/config.rs).
+DERAILED = "is derailed (not a wheel-on-rail contact state)"
 SUMMARY_COLUMNS = ("distance_km", "max_depth_mm", "worn_area_mm2", "conicity_3mm", "conicity_2mm",
                    "flange_thickness_mm", "qR_mm")
 
@@ -62,7 +64,8 @@ SUMMARY_COLUMNS = ("distance_km", "max_depth_mm", "worn_area_mm2", "conicity_3mm
 class Case:
     """One vehicle run of a step: straight track (`radius` None) or a curve to the left (`hand`
     +1) or the right (−1) — the two running directions through it — over `distance` m with the
-    irregularity `seed`; `weight` its share of the line's mileage."""
+    irregularity `seed`; `weight` its share of the line's mileage; `cant_mm` the curve's cant
+    (None: its design, `line.design`)."""
 
     name: str
     radius: float | None
@@ -70,11 +73,12 @@ class Case:
     seed: int
     distance: float
     weight: float
+    cant_mm: float | None = None
 
     def describe(self) -> str:
         if self.radius is None:
             return f"{self.name}: straight, seed {self.seed}, {self.distance:.0f} m, weight {self.weight:.3f}"
-        d = line.design(self.radius, SPEED_KMH)
+        d = line.design(self.radius, SPEED_KMH, self.cant_mm)
         side = "left" if self.hand > 0 else "right"
         return (f"{self.name}: R = {self.radius:.0f} m to the {side}, cant {d['cant_mm']:.1f} mm, "
                 f"transition {d['transition_m']:.0f} m, seed {self.seed}, {self.distance:.0f} m, "
@@ -190,7 +194,7 @@ def run_case(task: dict) -> dict:
     if case.radius is not None:
         # the curve begins where the irregularity has faded in and the car has settled a little
         track.curve = line.curve_case(case.radius, case.hand, start=ramp_start + 30.0,
-                                      speed_kmh=SPEED_KMH)
+                                      speed_kmh=SPEED_KMH, cant_mm=case.cant_mm)
     pars = cosim.default_fmu_parameters("curved")
     pars.update({"wheelProfile": task["profiles"][0], "wheelProfileRight": task["profiles"][1],
                  "railProfile": task["rail"], "railProfileRight": task["rail"]})
@@ -198,20 +202,35 @@ def run_case(task: dict) -> dict:
     res, history = compiled.run_compiled(track, cfg, pars, fmu_path=task["fmu"], params=params,
                                          log=lambda m: None, name=case.name)
     wall = time.perf_counter() - tic
-    if res.info["failure"]:
-        raise RuntimeError(f"case {case.name}: {res.info['failure']}")
-    first = next(h for h in history if h["settle"])
-    last = history[-1]
+    failure = res.info["failure"]
+    derailed = None
+    if failure:
+        if DERAILED not in failure:
+            raise RuntimeError(f"case {case.name}: {failure}")
+        # a derailment is a result of the profile, not an error of the run: the case counts with
+        # the wear it accrued up to the state before the refused step (the host restores it);
+        # x_m is the car centre's position there
+        why = next(x for x in failure.splitlines() if DERAILED in x)
+        derailed = {"x_m": cfg.x_start + res.info["distance_m"], "message": why.strip()[:400]}
+    settled = [h for h in history if h["settle"]]
+    last = history[-1] if history else None
+    n = len(res.info["wear_grid"][0])
+    if settled and last is not None and last["run_m"] > settled[0]["run_m"]:
+        depth, rolled = last["drive"] - settled[0]["drive"], last["run_m"] - settled[0]["run_m"]
+    else:
+        # derailed before its wear began to count: no wear sample
+        depth, rolled = np.zeros((N_WS, 2, n)), 0.0
     t = res.col("t")
     w = t * speed >= task["settle_m"]
     yrel = np.array([res.col(f"ws{j}.yrel")[w] for j in range(1, N_WS + 1)])
     return {"case": case.name,
-            "depth": (last["drive"] - first["drive"]).tolist(),
-            "rolled_m": last["run_m"] - first["run_m"],
+            "depth": depth.tolist(),
+            "rolled_m": float(rolled),
             "grid": res.info["wear_grid"].tolist(),
             "flange_episodes": res.info["flange_episodes"],
-            "yrel_rms_mm": float(1e3 * yrel.std()),
-            "wall_s": wall, "real_time_factor": dist / speed / wall}
+            "yrel_rms_mm": float(1e3 * yrel.std()) if yrel.size else float("nan"),
+            "derailed": derailed,
+            "wall_s": wall, "real_time_factor": res.info["distance_m"] / speed / wall}
 
 
 # ------------------------------------------------------------------------------------ the loop
@@ -294,9 +313,16 @@ def run(cfg: Config, scheduler: str | None = None, workers: int = 2, resume: boo
         rate = np.zeros_like(grid)
         wsum = 0.0
         for c, r in zip(cfg.cases, results):
+            if r["derailed"]:
+                log(f"    case {c.name} derailed at x = {r['derailed']['x_m']:.1f} m "
+                    f"({r['rolled_m']:.0f} m of wear counted)")
+            if r["rolled_m"] <= 0.0:
+                continue                                          # no wear sample: not weighted
             d = np.array(r["depth"])                              # (4, 2, n) m
             rate += c.weight * d.mean(axis=0) / r["rolled_m"]
             wsum += c.weight
+        if wsum <= 0.0:
+            raise RuntimeError(f"step {k}: no case rolled past its settling distance")
         rate /= wsum
         # the step's distance
         if cfg.step_km is not None:
@@ -344,8 +370,13 @@ def run(cfg: Config, scheduler: str | None = None, workers: int = 2, resume: boo
 
 def _same_campaign(a: dict, b: dict) -> bool:
     """Whether two configurations are one campaign: equal but for the total distance (a campaign
-    resumed with a larger --total-km is extended)."""
-    strip = lambda d: {k: v for k, v in d.items() if k != "total_km"}  # noqa: E731
+    resumed with a larger --total-km is extended; a case field added since a checkpoint was
+    written takes its default)."""
+    def strip(d):
+        d = {k: v for k, v in d.items() if k != "total_km"}
+        d["cases"] = [asdict(Case(**c)) for c in d.get("cases", [])]
+        return d
+
     return strip(a) == strip(b)
 
 

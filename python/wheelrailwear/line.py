@@ -67,15 +67,17 @@ class Curve:
         return {"x": self.x.tolist(), "curvature": self.kappa.tolist(), "cant": self.phi.tolist()}
 
 
-def design(radius: float, speed_kmh: float = 300.0) -> dict:
+def design(radius: float, speed_kmh: float = 300.0, cant_mm: float | None = None) -> dict:
     """A curve's design (ours): the equilibrium cant at the running speed less
-    `CANT_DEFICIENCY_MM`, and a transition over which the cant rises at `CANT_RATE_MM_S` at speed
-    (rounded up to 10 m). Returns {radius, cant_mm, cant_rad, transition_m, deficiency_mm,
-    lateral_acceleration (uncompensated, m/s²)}."""
+    `CANT_DEFICIENCY_MM` (or the given `cant_mm`), and a transition over which the cant rises at
+    `CANT_RATE_MM_S` at speed (rounded up to 10 m, at least 10 m). Returns {radius, cant_mm,
+    cant_rad, transition_m, deficiency_mm, lateral_acceleration (uncompensated, m/s²)}."""
     e_eq = 11.8 * speed_kmh ** 2 / radius
-    e = max(0.0, e_eq - CANT_DEFICIENCY_MM)
+    e = max(0.0, e_eq - CANT_DEFICIENCY_MM) if cant_mm is None else float(cant_mm)
+    if not 0.0 <= e < 1e3 * CANT_BASE:
+        raise ValueError(f"a cant of {e:.1f} mm over a {1e3 * CANT_BASE:.0f} mm base")
     v = speed_kmh / 3.6
-    transition = 10.0 * np.ceil(e / CANT_RATE_MM_S * v / 10.0)
+    transition = max(10.0, 10.0 * np.ceil(e / CANT_RATE_MM_S * v / 10.0))
     phi = np.arcsin(e * 1e-3 / CANT_BASE)
     a_nc = v * v / radius - 9.81 * np.sin(phi)
     return {"radius": radius, "cant_mm": round(e, 1), "cant_rad": float(phi),
@@ -83,10 +85,11 @@ def design(radius: float, speed_kmh: float = 300.0) -> dict:
             "lateral_acceleration": float(a_nc)}
 
 
-def curve_case(radius: float, hand: int, start: float, speed_kmh: float = 300.0) -> Curve:
+def curve_case(radius: float, hand: int, start: float, speed_kmh: float = 300.0,
+               cant_mm: float | None = None) -> Curve:
     """A curve of `radius` to the left (hand +1) or the right (−1): straight up to `start`, the
     transition of `design`, then the full curve."""
-    d = design(radius, speed_kmh)
+    d = design(radius, speed_kmh, cant_mm)
     k, phi = hand / radius, hand * d["cant_rad"]
     end = start + d["transition_m"]
     return Curve([start, end], [0.0, k], [0.0, phi])

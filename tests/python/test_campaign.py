@@ -10,6 +10,7 @@ import subprocess
 import sys
 import textwrap
 
+import numpy as np
 import pytest
 
 from wheelrailwear import campaign as cp
@@ -75,3 +76,30 @@ def test_a_campaign_is_extended_by_a_larger_total_but_not_changed_otherwise():
 def test_relative_output_folders_become_absolute_for_the_fmu():
     c = cp.Config(out="rel/out", work="rel/work").resolved()
     assert c.out.startswith("/") and c.work.startswith("/")
+
+
+def test_a_derailed_case_is_recorded_with_the_wear_it_accrued(tmp_path):
+    """A case whose flange climbs its rail is a result of the profile, not an error of the run: an
+    R = 600 m curve without cant at 300 km/h (11.6 m/s² uncompensated) derails the new LMA within
+    tens of metres. The compiled host restores the state before the refused step; the case returns
+    its wear up to there, the step weights it by the distance it rolled and records the
+    derailment, and the campaign goes on."""
+    cases = [cp.Case("straight-1", None, 1, 1, 150.0, 0.5),
+             cp.Case("R600L-1", 600.0, 1, 2, 300.0, 0.5, cant_mm=0.0)]
+    cfg = cp.Config(wheel="LMA", total_km=10_000.0, step_km=10_000.0, cases=cases, settle_m=20.0,
+                    out=str(tmp_path / "out"), work=str(tmp_path / "work"))
+    log = []
+    st = cp.run(cfg, workers=0, resume=False, log=log.append)
+    assert st["step"] == 1
+    rec = {c["case"]: c for c in st["steps"][0]["cases"]}
+    assert rec["straight-1"]["derailed"] is None
+    der = rec["R600L-1"]["derailed"]
+    assert der is not None and cp.DERAILED in der["message"], rec["R600L-1"]
+    # it derailed in the curve (the leading wheelset enters it at 61 m, the car's centre
+    # 10 m behind), before the case's end
+    assert 61.0 - 10.0 < der["x_m"] < 20.0 + 300.0
+    # the wear it accrued between 20 m and the derailment counts, per metre rolled
+    assert 0.0 < rec["R600L-1"]["rolled_m"] < 300.0 - 20.0
+    assert any("R600L-1 derailed" in m for m in log)
+    total = np.array(st["total"])
+    assert np.all(np.isfinite(total)) and total.max() > 0.0

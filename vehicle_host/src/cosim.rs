@@ -126,6 +126,7 @@ pub struct Refinement {
 pub struct RunOutput {
     pub rows: Vec<Vec<f64>>,
     pub checkpoints: Vec<Checkpoint>,
+    /// The wear depth at the end; after a failure, of the state before the refused step.
     pub final_wear: Option<Vec<f64>>,
     pub wear_grid: Vec<f64>,
     pub failure: Option<String>,
@@ -739,6 +740,7 @@ impl<'a> CoSim<'a> {
         let mut t_check = 0.0;
         let mut failure: Option<String> = None;
         let mut failed_inputs = None;
+        let mut recovered = false;
         let mut next_check = if cfg.checkpoint_every_m > 0.0 {
             cfg.checkpoint_every_m
         } else {
@@ -843,6 +845,14 @@ impl<'a> CoSim<'a> {
                     log(&format!("error: {msg}"));
                     failure = Some(msg);
                     failed_inputs = Some(self.last_inputs.clone());
+                    // back to the state before the refused step, so that the run's wear up to
+                    // the failure can be read (a derailed case of a wear campaign still rolled)
+                    if let Some(snap) = ring.pop() {
+                        self.restore(&snap)?;
+                        n = snap.n;
+                        self.free(snap);
+                        recovered = true;
+                    }
                     break;
                 }
             }
@@ -881,7 +891,7 @@ impl<'a> CoSim<'a> {
         }
         let distance_m = n as f64 * h * cfg.speed;
         let mut final_wear = None;
-        if failure.is_none() {
+        if failure.is_none() || recovered {
             if cfg.checkpoint_every_m > 0.0
                 && checkpoints
                     .last()

@@ -6,7 +6,9 @@
 //! bookkeeping, columns, checkpoints' distances and Tγ sums), rows.bin (the recorded rows, f64
 //! little-endian, row-major), checkpoints.bin (each checkpoint's wear depth of the drive and
 //! shadow FMUs, m) and final_wear.bin. Progress goes to stderr. Exit status 0, or 3 when the run
-//! stopped early (a refused step it could not refine away), 2 on a setup error.
+//! stopped early (a refused step it could not refine away: the state before that step is restored,
+//! and its last checkpoint and final_wear.bin are of that state, with distance_m up to it), 2 on a
+//! setup error.
 
 // Index loops over the wheelsets, sides and coordinates read as the equations do.
 #![allow(clippy::needless_range_loop)]
