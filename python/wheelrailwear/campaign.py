@@ -21,7 +21,8 @@ Here:
   implementation, src/wear/update.rs) — the total is smoothed, not each increment, so smoothing
   does not compound;
 - the **step size**: a fixed distance (`step_km`), or the distance at which the largest depth
-  increment of either wheel reaches `step_depth_mm` (chosen by the step-size study of the report);
+  increment of either wheel reaches `step_depth_mm` after the update's smoothing
+  (`depth_step_m`; the reference studies' criterion, Jendel 2002: about 0.1 mm);
 - **checkpoint** after every step (the state JSON and the profiles); `resume=True` continues from
   the last one.
 
@@ -118,7 +119,7 @@ class Config:
     rail: str = "CHN60"
     total_km: float = 250_000.0
     step_km: float | None = 25_000.0   # fixed update step, or None with step_depth_mm
-    step_depth_mm: float | None = None  # update when the largest depth increment reaches this
+    step_depth_mm: float | None = None  # update when the smoothed depth increment reaches this
     cases: list = field(default_factory=line_cases)
     settle_m: float = 100.0            # m of each run before its wear counts
     smoothing_mm: float = 2.0          # σ of the profile update (the FMU's wearSmoothing)
@@ -171,6 +172,31 @@ def worn_profile(unworn: str, depth_mm: np.ndarray, smoothing_mm: float, path: P
         os.unlink(name)
     path.write_text(text)
     return path
+
+
+def depth_step_m(unworn: str, grid0: np.ndarray, grid: np.ndarray, rate: np.ndarray,
+                 depth_mm: float, smoothing_mm: float, scratch: Path) -> float:
+    """The distance (m) over which `rate` (m per m rolled, (2, n) on the current profiles' grids
+    `grid`) removes `depth_mm` at the deepest point of either wheel's increment after the profile
+    update's smoothing: each wheel's rate over the distance L at which its raw peak reaches
+    `depth_mm` is moved onto the unworn grid `grid0`, removed from the unworn profile with the
+    update's smoothing (`worn_profile`) and its largest normal depth measured
+    (`profile_metrics.max_depth_mm`); the smoothing is linear, so the increment's smoothed depth
+    is that of the total's increment, and the depth ∝ L for depths small against the profile's
+    radii. Infinite where nothing wears."""
+    from . import profile_metrics as pm
+
+    per_m = []
+    for s in range(2):
+        peak = float(rate[s].max())
+        if not peak > 0.0:
+            continue
+        length = depth_mm * 1e-3 / peak
+        inc = np.interp(grid0[s], grid[s], rate[s] * length, left=0.0, right=0.0)
+        probe = worn_profile(unworn, 1e3 * inc, smoothing_mm, scratch / f"depth_probe_{s}.txt")
+        per_m.append(pm.max_depth_mm(unworn, str(probe)) / length)
+    best = max(per_m, default=0.0)
+    return depth_mm / best if best > 0.0 else float("inf")
 
 
 # ------------------------------------------------------------------------------------ one task
@@ -325,13 +351,14 @@ def run(cfg: Config, scheduler: str | None = None, workers: int = 2, resume: boo
             raise RuntimeError(f"step {k}: no case rolled past its settling distance")
         rate /= wsum
         # the step's distance
+        grid0 = np.array(state.get("grid0") or grid.tolist())
         if cfg.step_km is not None:
             step_m = min(cfg.step_km, cfg.total_km - state["distance_km"]) * 1e3
         else:
-            step_m = cfg.step_depth_mm * 1e-3 / max(rate.max(), 1e-30)
+            step_m = depth_step_m(unworn, grid0, grid, rate, cfg.step_depth_mm, cfg.smoothing_mm,
+                                  work / "profiles")
             step_m = min(step_m, (cfg.total_km - state["distance_km"]) * 1e3)
         inc = rate * step_m                                       # (2, n) m on the current grids
-        grid0 = np.array(state.get("grid0") or grid.tolist())
         if state["total"] is None:
             state["grid0"] = grid.tolist()
             total = np.zeros_like(grid)
@@ -429,9 +456,11 @@ def parse_args(argv=None):
     ap.add_argument("--total-km", type=float, default=250_000.0)
     ap.add_argument("--step-km", type=float, default=None, help="fixed update step (km)")
     ap.add_argument("--step-depth-mm", type=float, default=None,
-                    help="update when the largest depth increment reaches this (mm)")
+                    help="update when the largest depth increment, smoothed as the update smooths it, reaches this (mm)")
     ap.add_argument("--distance", type=float, default=600.0, help="m per case run (the settling distance included)")
     ap.add_argument("--seeds", type=int, default=1, help="irregularity seeds per case")
+    ap.add_argument("--seed0", type=int, default=1,
+                    help="the first case's irregularity seed (the others count on from it)")
     ap.add_argument("--settle", type=float, default=100.0)
     ap.add_argument("--smoothing", type=float, default=2.0, help="σ of the profile update (mm)")
     ap.add_argument("--workers", type=int, default=2, help="LocalCluster workers (0: serial, no Dask)")
@@ -448,7 +477,7 @@ def main(argv=None) -> int:
     step_km = a.step_km if (a.step_km is not None or a.step_depth_mm is not None) else 25_000.0
     cfg = Config(wheel=a.wheel, rail=a.rail, total_km=a.total_km,
                  step_km=None if a.step_depth_mm is not None else step_km,
-                 step_depth_mm=a.step_depth_mm, cases=line_cases(a.distance, a.seeds),
+                 step_depth_mm=a.step_depth_mm, cases=line_cases(a.distance, a.seeds, a.seed0),
                  settle_m=a.settle, smoothing_mm=a.smoothing * 1.0, out=a.out, work=a.work)
     for c in cfg.cases:
         print("  " + c.describe())

@@ -103,3 +103,25 @@ def test_a_derailed_case_is_recorded_with_the_wear_it_accrued(tmp_path):
     assert any("R600L-1 derailed" in m for m in log)
     total = np.array(st["total"])
     assert np.all(np.isfinite(total)) and total.max() > 0.0
+
+
+@pytest.mark.parametrize("width_mm", [10.0, 1.0])
+def test_the_depth_step_is_that_of_the_smoothed_increment(tmp_path, width_mm):
+    """`depth_step_m`: a Gaussian wear band of width w at the tape circle, smoothed by the update's
+    Gaussian of σ = 2 mm, peaks at w/√(w² + σ²) of its raw value, so the step that removes δ is
+    that much longer than δ / peak rate (0.98 for a 10 mm band, 0.45 for a 1 mm spike). Tolerance
+    3 %: the wear grid's 0.7 mm spacing, the normal against the vertical depth on the 1:40 tread,
+    and the step's linearity in the depth."""
+    # the FMU's wear grid on the LMA: 201 points uniform in arc length from y = −60 to 50 mm
+    from wheelrailwear import profile_metrics as pm
+    y, z = pm.read_profile("LMA")
+    arc = np.concatenate([[0.0], np.cumsum(np.hypot(np.diff(y), np.diff(z)))])
+    ends = np.interp([-60.0, 50.0], y, arc)
+    grid = 1e-3 * np.interp(np.linspace(ends[0], ends[1], 201), arc, y)
+    peak = 1e-12                                              # m per m rolled
+    rate = peak * np.exp(-0.5 * (grid / (1e-3 * width_mm)) ** 2)
+    rates = np.vstack([rate, 0.5 * rate])                     # the left wheel wears the more
+    grids = np.vstack([grid, grid])
+    step = cp.depth_step_m("LMA", grids, grids, rates, 0.1, 2.0, tmp_path)
+    factor = width_mm / np.hypot(width_mm, 2.0)
+    assert step == pytest.approx(0.1e-3 / peak / factor, rel=0.03)
