@@ -12,7 +12,10 @@
 //! * `bench` — the FMU benchmark's states (ws.y = 2 mm + 1 µm·(k mod 7), 73.5 kN per wheel);
 //! * `hunting` — ws.y = 3 mm sin(2π 1.3 Hz t) with its velocity, yaw 1.5 mrad cos(…), the loads
 //!   73.5 kN × (1 ± 3 % sin(2π 5 Hz t) ± 1 % sin(2π 17 Hz t)), the rails moving by 0.1–0.5 mm
-//!   (ws.z and ws.roll following their vertical motion, as the vehicle host sets them);
+//!   (ws.z and ws.roll following their vertical motion);
+//! * `host` — `hunting` with ws.z and ws.roll as the vehicle run's hosts set them: the rails'
+//!   vertical motion plus the last step's solution relative to them (`offset_z`, `offset_roll` of
+//!   vehicle_host/src/cosim.rs), so that the inputs move with the solution a step late;
 //! * `curve` — R 7000 m, ws.y from 4 to 7 mm and back over the run (tread to flange root), the
 //!   loads 80 / 67 kN ± 2 %.
 //!
@@ -105,9 +108,27 @@ fn main() {
     let (mut g, mut gt) = (None, None);
     let mut worst = [[0.0f64; 4]; 2];
     let mut not_converged = 0;
+    // `host`: the last solution relative to the rails (m, rad)
+    let mut offset = (0.0f64, 0.0f64);
     for k in 0..n {
-        let st = state(scenario, k);
+        let mut st = state(
+            if scenario == "host" {
+                "hunting"
+            } else {
+                scenario
+            },
+            k,
+        );
+        let (rail_z, cross_level) = (
+            0.5 * (st.rail[0].z + st.rail[1].z),
+            (st.rail[0].z - st.rail[1].z) / 1.5,
+        );
+        if scenario == "host" {
+            st.z = rail_z + offset.0;
+            st.roll = cross_level + offset.1;
+        }
         let r = step(&mut ev, &st, &mut g);
+        offset = (r.solved_z - rail_z, r.solved_roll - cross_level);
         if r.status & STATUS_NOT_CONVERGED != 0 {
             not_converged += 1;
         }

@@ -304,3 +304,51 @@ fn warm_starts_do_not_depend_on_the_sweep_direction() {
         }
     }
 }
+
+/// The rigid wheelset's warm start follows the rails' vertical motion, not the wheelset's z and
+/// roll inputs (in the load modes these are the cold start only): on rails that move vertically,
+/// a run whose ws.z and ws.roll follow the last solution a step late — as the vehicle run's hosts
+/// set them — gives the same results bit for bit as one whose ws.z and ws.roll stay at 0. (A start
+/// that moved with those inputs extrapolated the solution's last change: in the vehicle run its
+/// first pose missed by 1–7 µm, where following the rails misses by 0.01–0.4 µm.)
+#[test]
+fn the_load_solves_warm_start_follows_the_rails_not_the_pose_inputs() {
+    use wheel_rail_wear::boundary::config::{Evaluator, Parameters, default_state};
+    let tau = std::f64::consts::TAU;
+    let run = |follow: bool| {
+        let mut ev = Evaluator::new(&Parameters::default(), None).unwrap();
+        let (mut g, mut offset) = (None, (0.0, 0.0));
+        let mut out = Vec::new();
+        for k in 0..200 {
+            let t = k as f64 * 1e-3;
+            let mut st = default_state();
+            st.y = 2e-3 * (tau * 1.3 * t).sin();
+            st.load = [LOAD * (1.0 + 0.02 * (tau * 5.0 * t).sin()), LOAD];
+            st.rail[0].z = 3e-4 * (tau * 3.0 * t).sin();
+            st.rail[1].z = -2e-4 * (tau * 5.0 * t).sin();
+            let (rz, cl) = (
+                0.5 * (st.rail[0].z + st.rail[1].z),
+                (st.rail[0].z - st.rail[1].z) / 1.5,
+            );
+            if follow {
+                st.z = rz + offset.0;
+                st.roll = cl + offset.1;
+            }
+            let r = ev.evaluate(&st, g).unwrap();
+            assert_eq!(r.status & STATUS_NOT_CONVERGED, 0, "step {k}");
+            g = ev.guess_after(&st, &r, g.as_ref());
+            offset = (r.solved_z - rz, r.solved_roll - cl);
+            out.push((
+                r.wheels[0].force,
+                r.wheels[1].force,
+                r.solved_z,
+                r.solved_roll,
+            ));
+        }
+        out
+    };
+    let (still, follow) = (run(false), run(true));
+    for (k, (a, b)) in still.iter().zip(&follow).enumerate() {
+        assert_eq!(format!("{a:?}"), format!("{b:?}"), "step {k}");
+    }
+}

@@ -16,7 +16,7 @@ use super::variables::{INPUTS, INT_PARAMS, REAL_PARAMS, WEAR_POINTS};
 use crate::geometry::{Assembly, Pose, RailDisplacement, Track, Wheelset};
 use crate::model::{
     ContactModel, Inputs, LoadMode, OmegaMode, RigidSlip, STATUS_CLAMPED, STATUS_NOT_CONVERGED,
-    Settings, WearGridSpec, WheelsetModel, load_pose_shift,
+    Settings, WearGridSpec, WheelsetModel, load_pose_shift, pose_step,
 };
 use crate::normal::Elastic;
 use crate::profile::readers::resolve_profile;
@@ -609,12 +609,12 @@ pub struct Guess {
     /// The vertical parts of the creep forces of the left and right wheel (N): the start of the
     /// load solve's fixed-point iteration (the core's `Inputs::creep_vertical`).
     pub creep_vertical: [f64; 2],
-    /// The inputs' z (m) and roll (rad) of that solve: the next solve starts from the solution
-    /// moved as the inputs moved since (a host whose ws.z follows its rails hands the rails'
-    /// motion on; one whose ws.z stays put starts from the last solution).
-    pub z_input: f64,
-    /// See `z_input`.
-    pub roll_input: f64,
+    /// The rails' vertical displacements (m, left and right) of that solve: the next solve starts
+    /// from the solution moved as the rails moved since ([`rail_pose_shift`]). The wheelset's z
+    /// and roll inputs do not enter: in the load modes they are the cold start only, and a host
+    /// may move them with its last solution (the vehicle run's hosts do), which a start that
+    /// followed them would extrapolate.
+    pub rail_z: [f64; 2],
     /// The load roots' derivative gains (the core's `Inputs::root_gain`).
     pub root_gain: [f64; 2],
     /// The loads (N), each wheel's stiffness (N/mm) and effective arm (mm) of that solve (the
@@ -637,6 +637,22 @@ pub struct Guess {
 /// meet, and so how high the wheelset rides at its loads, follows it.
 pub fn lateral_input(st: &WrwState) -> f64 {
     st.y - 0.5 * (st.rail[0].y + st.rail[1].y)
+}
+
+/// The rails' vertical displacements (m, left and right).
+fn rail_heights(st: &WrwState) -> [f64; 2] {
+    [st.rail[0].z, st.rail[1].z]
+}
+
+/// The move (dz in mm, droll in rad) of the rigid wheelset's pose that carries its wheels along
+/// with their rails from the vertical displacements `then` to `now` (m, left and right): each
+/// wheel moves by its rail's change, through [`pose_step`] with the effective arms `arms` (mm) of
+/// the last solution, or as their mean without a roll where those arms do not separate the
+/// wheels.
+pub fn rail_pose_shift(now: [f64; 2], then: [f64; 2], arms: &[f64; 2]) -> (f64, f64) {
+    // a rail that rises by Δ moves its wheel up by Δ: an approach of −Δ
+    let d = [-1e3 * (now[0] - then[0]), -1e3 * (now[1] - then[1])];
+    pose_step(&d, arms).unwrap_or((-0.5 * (d[0] + d[1]), 0.0))
 }
 
 /// The largest change of the lateral input over which the secant of [`Guess::slope`] is taken
@@ -891,8 +907,10 @@ impl Evaluator {
                     // what the loads' change moved (the core's warm start), mm and rad
                     let (lz, lr) = load_pose_shift(&st.load, &p.loads, &p.stiffness, &p.arms)
                         .unwrap_or((0.0, 0.0));
-                    let sz = ((r.solved_z - st.z) - (p.z - p.z_input) - 1e-3 * lz) / dq;
-                    let sr = ((r.solved_roll - st.roll) - (p.roll - p.roll_input) - lr) / dq;
+                    // and what the rails' motion moved
+                    let (rz, rr) = rail_pose_shift(rail_heights(st), p.rail_z, &p.arms);
+                    let sz = ((r.solved_z - p.z) - 1e-3 * (rz + lz)) / dq;
+                    let sr = ((r.solved_roll - p.roll) - (rr + lr)) / dq;
                     if sz.is_finite() && sr.is_finite() && sz.abs() <= 1.0 && sr.abs() <= 10.0 {
                         [sz, sr]
                     } else {
@@ -909,8 +927,7 @@ impl Evaluator {
             roll: r.solved_roll,
             omega: r.solved_omega,
             creep_vertical: self.creep_vertical(),
-            z_input: st.z,
-            roll_input: st.roll,
+            rail_z: rail_heights(st),
             root_gain: {
                 let w = &self.model.result().wheels;
                 [w[0].root_gain, w[1].root_gain]
@@ -996,14 +1013,12 @@ impl Evaluator {
         if let Some(g) = guess {
             if warm_load && mode == LoadMode::RigidWheelset && g.z.is_finite() && g.roll.is_finite()
             {
-                // the last solution, moved with the inputs since (the lateral one by the
-                // pose's slope against it)
+                // the last solution, moved with the rails since and by the pose's slope against
+                // the lateral input (the loads' change moves it in the core)
                 let dq = lateral_input(st) - g.lateral;
                 let dq = if dq.abs() <= SLOPE_REACH { dq } else { 0.0 };
-                let (dz, droll) = (
-                    st.z - g.z_input + g.slope[0] * dq,
-                    st.roll - g.roll_input + g.slope[1] * dq,
-                );
+                let (rz, rr) = rail_pose_shift(rail_heights(st), g.rail_z, &g.arms);
+                let (dz, droll) = (1e-3 * rz + g.slope[0] * dq, rr + g.slope[1] * dq);
                 let (dz, droll) = if dz.is_finite() && droll.is_finite() {
                     (dz, droll)
                 } else {

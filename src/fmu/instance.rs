@@ -294,8 +294,10 @@ const STATE_MAGIC: &[u8; 8] = b"WRWFMU2\0";
 /// keeps the inputs' z and roll of the solve it starts from, the load roots' derivative gains and
 /// the loads, stiffnesses and arms that predict the next pose; 5 since it ends with a checksum.
 /// 6 since model exchange: the new states, the interface, the times the accumulation reached,
-/// the stage warm start and patch tracking, a pending update.
-const STATE_VERSION: u32 = 7;
+/// the stage warm start and patch tracking, a pending update. 7 since the warm start carries the
+/// lateral input and the pose's slope against it; 8 since it follows the rails' vertical
+/// displacements instead of the z and roll inputs.
+const STATE_VERSION: u32 = 8;
 
 /// FNV-1a (64 bit) of `bytes`: the checksum a serialised state ends with. Every step is a
 /// bijection of the hash, so a change of any one byte is always detected; any other corruption
@@ -1465,7 +1467,7 @@ impl Instance {
         }
         in_range(&"the last status", s.last_status as f64, 0.0, 65535.0)?;
         for g in s.guess.iter().chain(&s.stage_guess) {
-            let all = [g.z, g.roll, g.omega, g.z_input, g.roll_input, g.lateral]
+            let all = [g.z, g.roll, g.omega, g.rail_z[0], g.rail_z[1], g.lateral]
                 .into_iter()
                 .chain(g.slope)
                 .chain(g.creep_vertical)
@@ -1718,8 +1720,8 @@ fn write_guess(b: &mut Vec<u8>, g: &Option<Guess>) {
         g.omega,
         g.creep_vertical[0],
         g.creep_vertical[1],
-        g.z_input,
-        g.roll_input,
+        g.rail_z[0],
+        g.rail_z[1],
         g.root_gain[0],
         g.root_gain[1],
         g.loads[0],
@@ -1741,7 +1743,7 @@ fn read_guess(r: &mut Reader) -> Result<Option<Guess>, String> {
     let has = r.u8()? != 0;
     let (z, roll, omega) = (r.f64()?, r.f64()?, r.f64()?);
     let creep_vertical = [r.f64()?, r.f64()?];
-    let (z_input, roll_input) = (r.f64()?, r.f64()?);
+    let rail_z = [r.f64()?, r.f64()?];
     let root_gain = [r.f64()?, r.f64()?];
     let loads = [r.f64()?, r.f64()?];
     let stiffness = [r.f64()?, r.f64()?];
@@ -1753,8 +1755,7 @@ fn read_guess(r: &mut Reader) -> Result<Option<Guess>, String> {
         roll,
         omega,
         creep_vertical,
-        z_input,
-        roll_input,
+        rail_z,
         root_gain,
         loads,
         stiffness,

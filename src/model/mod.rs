@@ -81,7 +81,7 @@ pub use result::{
     STATUS_WEAR_OFF_GRID, WheelResult, WheelsetResult,
 };
 pub use settings::{Inputs, LoadMode, OmegaMode, Settings, SolveTolerances, WearGridSpec};
-pub(crate) use solve::load_pose_shift;
+pub(crate) use solve::{load_pose_shift, pose_step};
 
 use crate::geometry::scan::LateralScan;
 use crate::geometry::{Assembly, MAX_PATCHES, Pose, RailDisplacement, WheelGeometry};

@@ -273,20 +273,16 @@ impl WheelsetModel {
 
 /// The warm start's move of the rigid wheelset's pose for a change of the wheel loads from
 /// `prev_loads` to `loads` (N): each wheel's approach d_i = ΔN_i / k_i (k its stiffness dF_z/dd at
-/// the last solution, N/mm), carried out by the pose Newton's step with the effective arms
-/// `arms` (mm): (dz in mm, droll in rad). `None` where the last solution gives no stiffness or
-/// arms, or the change is not small (≥ 0.1 mm).
+/// the last solution, N/mm), carried out by [`pose_step`] with the effective arms `arms` (mm):
+/// (dz in mm, droll in rad). `None` where the last solution gives no stiffness or arms, or the
+/// change is not small (≥ 0.1 mm).
 pub(crate) fn load_pose_shift(
     loads: &[f64; 2],
     prev_loads: &[f64; 2],
     stiffness: &[f64; 2],
     arms: &[f64; 2],
 ) -> Option<(f64, f64)> {
-    let (al, ar) = (arms[0], arms[1]);
-    if !(stiffness.iter().all(|&k| k.is_finite() && k > 0.0)
-        && (al + ar).is_finite()
-        && (al + ar).abs() >= 100.0)
-    {
+    if !stiffness.iter().all(|&k| k.is_finite() && k > 0.0) {
         return None;
     }
     let d = [
@@ -294,6 +290,19 @@ pub(crate) fn load_pose_shift(
         (loads[1] - prev_loads[1]) / stiffness[1],
     ];
     if !d.iter().all(|v| v.is_finite() && v.abs() < 0.1) {
+        return None;
+    }
+    pose_step(&d, arms)
+}
+
+/// The pose Newton's step: the move (dz in mm, droll in rad) of the rigid wheelset that moves the
+/// left wheel down by d_L and the right by d_R (mm) — left by dz + dφ·a_L = −d_L, right by
+/// dz − dφ·a_R = −d_R — with the wheels' effective arms a (mm,
+/// [`WheelsetModel::effective_arm`]). `None` where the arms do not separate the wheels
+/// (|a_L + a_R| < 100 mm, or not finite).
+pub(crate) fn pose_step(d: &[f64; 2], arms: &[f64; 2]) -> Option<(f64, f64)> {
+    let (al, ar) = (arms[0], arms[1]);
+    if !((al + ar).is_finite() && (al + ar).abs() >= 100.0) {
         return None;
     }
     let dphi = (d[1] - d[0]) / (al + ar);
