@@ -15,7 +15,8 @@ Here:
   (`Case.weight`, summed in the cases' order: the result does not depend on which worker ran
   which task);
 - the **update**: the step's depth (rate × the step's distance) is moved from the current profile's
-  grid onto the unworn profile's grid by the lateral profile coordinate and added to the total;
+  grid onto the unworn profile's grid along the profile normal (`to_unworn_grid`: each grid point
+  to its nearest point of the unworn profile) and added to the total;
   the next profile is the unworn one with the total depth removed along its normal after the
   Gaussian smoothing of the FMU's own profile update (σ = `smoothing_mm`, `wrw worn`: one
   implementation, src/wear/update.rs) — the total is smoothed, not each increment, so smoothing
@@ -120,6 +121,7 @@ class Config:
     total_km: float = 250_000.0
     step_km: float | None = 25_000.0   # fixed update step, or None with step_depth_mm
     step_depth_mm: float | None = None  # update when the smoothed depth increment reaches this
+    milestone_km: float = 25_000.0     # depth-controlled steps also end on every multiple of this
     cases: list = field(default_factory=line_cases)
     settle_m: float = 100.0            # m of each run before its wear counts
     smoothing_mm: float = 2.0          # σ of the profile update (the FMU's wearSmoothing)
@@ -174,12 +176,59 @@ def worn_profile(unworn: str, depth_mm: np.ndarray, smoothing_mm: float, path: P
     return path
 
 
-def depth_step_m(unworn: str, grid0: np.ndarray, grid: np.ndarray, rate: np.ndarray,
+def grid_arcs(profile: str, grid_y_m: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The FMU's wear grid on `profile` (201 points uniform in arc length between the grid's end
+    points, docs/fmu.md): the points (n, 2) in mm, their arc coordinates along the profile
+    polyline (mm), and that polyline (m, 2)."""
+    from . import profile_metrics as pm
+
+    y, z = pm.read_profile(profile)
+    arc = np.concatenate([[0.0], np.cumsum(np.hypot(np.diff(y), np.diff(z)))])
+    ends = np.interp(1e3 * np.asarray(grid_y_m)[[0, -1]], y, arc)
+    s = np.linspace(ends[0], ends[1], len(grid_y_m))
+    pts = np.column_stack([np.interp(s, arc, y), np.interp(s, arc, z)])
+    return pts, s, np.column_stack([y, z])
+
+
+def project_arc(points: np.ndarray, poly: np.ndarray) -> np.ndarray:
+    """The arc coordinate (mm) along the polyline `poly` (m, 2) of each point's nearest point on
+    it."""
+    arc = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(poly, axis=0).T))])
+    a, d = poly[:-1], np.diff(poly, axis=0)
+    len2 = np.maximum((d * d).sum(axis=1), 1e-30)
+    out = np.empty(len(points))
+    for k in range(0, len(points), 64):
+        q = points[k:k + 64, None, :]
+        t = np.clip(((q - a) * d).sum(axis=2) / len2, 0.0, 1.0)
+        dist2 = ((a + t[..., None] * d - q) ** 2).sum(axis=2)
+        j = dist2.argmin(axis=1)
+        out[k:k + 64] = arc[j] + t[np.arange(len(j)), j] * np.sqrt(len2[j])
+    return out
+
+
+def to_unworn_grid(unworn: str, profile: str, grid_y_m: np.ndarray, values: np.ndarray) -> np.ndarray:
+    """`values` on the wear grid of the current `profile` (its lateral coordinates `grid_y_m`, m),
+    moved onto the unworn profile's grid: each current grid point is taken to its nearest point of
+    the unworn profile — along the normal there, the direction in which the update removed the
+    material (src/wear/update.rs) — and the values interpolated in that profile's arc length;
+    0 beyond. (By the lateral coordinate instead, a flange face worn by δ would put its wear
+    δ / cos γ away along the face: 2 mm for 0.5 mm at 75°.) On the unworn profile itself the
+    identity."""
+    pts0, s0, poly0 = grid_arcs(unworn, grid_y_m)
+    if profile == unworn:
+        return np.interp(s0, s0, values)
+    pts, _, _ = grid_arcs(profile, grid_y_m)
+    sigma = project_arc(pts, poly0)
+    order = np.argsort(sigma, kind="stable")
+    return np.interp(s0, sigma[order], np.asarray(values)[order], left=0.0, right=0.0)
+
+
+def depth_step_m(unworn: str, profiles: list, grid: np.ndarray, rate: np.ndarray,
                  depth_mm: float, smoothing_mm: float, scratch: Path) -> float:
-    """The distance (m) over which `rate` (m per m rolled, (2, n) on the current profiles' grids
-    `grid`) removes `depth_mm` at the deepest point of either wheel's increment after the profile
-    update's smoothing: each wheel's rate over the distance L at which its raw peak reaches
-    `depth_mm` is moved onto the unworn grid `grid0`, removed from the unworn profile with the
+    """The distance (m) over which `rate` (m per m rolled, (2, n) on the grids `grid` of the
+    current `profiles`) removes `depth_mm` at the deepest point of either wheel's increment after
+    the profile update's smoothing: each wheel's rate over the distance L at which its raw peak
+    reaches `depth_mm` is moved onto the unworn grid (`to_unworn_grid`), removed from the unworn profile with the
     update's smoothing (`worn_profile`) and its largest normal depth measured
     (`profile_metrics.max_depth_mm`); the smoothing is linear, so the increment's smoothed depth
     is that of the total's increment, and the depth ∝ L for depths small against the profile's
@@ -192,7 +241,7 @@ def depth_step_m(unworn: str, grid0: np.ndarray, grid: np.ndarray, rate: np.ndar
         if not peak > 0.0:
             continue
         length = depth_mm * 1e-3 / peak
-        inc = np.interp(grid0[s], grid[s], rate[s] * length, left=0.0, right=0.0)
+        inc = to_unworn_grid(unworn, profiles[s], grid[s], rate[s] * length)
         probe = worn_profile(unworn, 1e3 * inc, smoothing_mm, scratch / f"depth_probe_{s}.txt")
         per_m.append(pm.max_depth_mm(unworn, str(probe)) / length)
     best = max(per_m, default=0.0)
@@ -351,13 +400,15 @@ def run(cfg: Config, scheduler: str | None = None, workers: int = 2, resume: boo
             raise RuntimeError(f"step {k}: no case rolled past its settling distance")
         rate /= wsum
         # the step's distance
-        grid0 = np.array(state.get("grid0") or grid.tolist())
         if cfg.step_km is not None:
             step_m = min(cfg.step_km, cfg.total_km - state["distance_km"]) * 1e3
         else:
-            step_m = depth_step_m(unworn, grid0, grid, rate, cfg.step_depth_mm, cfg.smoothing_mm,
-                                  work / "profiles")
-            step_m = min(step_m, (cfg.total_km - state["distance_km"]) * 1e3)
+            step_m = depth_step_m(unworn, state["profiles"], grid, rate, cfg.step_depth_mm,
+                                  cfg.smoothing_mm, work / "profiles")
+            # ... and ends on the next milestone (variants of a campaign then share those distances)
+            km0 = state["distance_km"]
+            next_km = (np.floor(km0 / cfg.milestone_km + 1e-9) + 1.0) * cfg.milestone_km
+            step_m = min(step_m, (min(next_km, cfg.total_km) - km0) * 1e3)
         inc = rate * step_m                                       # (2, n) m on the current grids
         if state["total"] is None:
             state["grid0"] = grid.tolist()
@@ -365,8 +416,8 @@ def run(cfg: Config, scheduler: str | None = None, workers: int = 2, resume: boo
         else:
             total = np.array(state["total"])
         for s in range(2):
-            # from the current profile's grid to the unworn one's, by the lateral coordinate
-            total[s] += np.interp(grid0[s], grid[s], inc[s], left=0.0, right=0.0)
+            # from the current profile's grid to the unworn one's, along the profile normal
+            total[s] += to_unworn_grid(unworn, state["profiles"][s], grid[s], inc[s])
         state["total"] = total.tolist()
         state["distance_km"] += step_m * 1e-3
         state["step"] = k
@@ -397,10 +448,12 @@ def run(cfg: Config, scheduler: str | None = None, workers: int = 2, resume: boo
 
 def _same_campaign(a: dict, b: dict) -> bool:
     """Whether two configurations are one campaign: equal but for the total distance (a campaign
-    resumed with a larger --total-km is extended; a case field added since a checkpoint was
-    written takes its default)."""
+    resumed with a larger --total-km is extended; a field added since a checkpoint was written
+    takes its default)."""
+    defaults = _config_key(Config())
+
     def strip(d):
-        d = {k: v for k, v in d.items() if k != "total_km"}
+        d = {k: v for k, v in {**defaults, **d}.items() if k != "total_km"}
         d["cases"] = [asdict(Case(**c)) for c in d.get("cases", [])]
         return d
 
@@ -446,6 +499,7 @@ def _save(state: dict, work: Path, out: Path):
             for r in rows:
                 w.writerow([f"{r[c]:.6g}" if isinstance(r[c], float) else r[c] for c in SUMMARY_COLUMNS])
     (out / "steps.json").write_text(json.dumps(state["steps"], indent=1))
+    (out / "config.json").write_text(json.dumps(state["config"], indent=1))
 
 
 # ------------------------------------------------------------------------------------ CLI
@@ -457,6 +511,8 @@ def parse_args(argv=None):
     ap.add_argument("--step-km", type=float, default=None, help="fixed update step (km)")
     ap.add_argument("--step-depth-mm", type=float, default=None,
                     help="update when the largest depth increment, smoothed as the update smooths it, reaches this (mm)")
+    ap.add_argument("--milestone-km", type=float, default=25_000.0,
+                    help="depth-controlled steps also end on every multiple of this (km)")
     ap.add_argument("--distance", type=float, default=600.0, help="m per case run (the settling distance included)")
     ap.add_argument("--seeds", type=int, default=1, help="irregularity seeds per case")
     ap.add_argument("--seed0", type=int, default=1,
@@ -477,7 +533,7 @@ def main(argv=None) -> int:
     step_km = a.step_km if (a.step_km is not None or a.step_depth_mm is not None) else 25_000.0
     cfg = Config(wheel=a.wheel, rail=a.rail, total_km=a.total_km,
                  step_km=None if a.step_depth_mm is not None else step_km,
-                 step_depth_mm=a.step_depth_mm, cases=line_cases(a.distance, a.seeds, a.seed0),
+                 step_depth_mm=a.step_depth_mm, milestone_km=a.milestone_km, cases=line_cases(a.distance, a.seeds, a.seed0),
                  settle_m=a.settle, smoothing_mm=a.smoothing * 1.0, out=a.out, work=a.work)
     for c in cfg.cases:
         print("  " + c.describe())

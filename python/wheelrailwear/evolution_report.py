@@ -226,20 +226,48 @@ def rates(run: Run) -> dict:
 
 def convergence_table(base: Run, variants: list[tuple[str, Run]]) -> list[str]:
     """Each variant against the base at every distance where both made an update step (no
-    interpolation between steps: a profile between two steps is not a result of either)."""
-    L = ["| variant | at (km) | largest depth base / variant (mm) | change | conicity 3 mm base / variant | change | within 10 % |",
+    interpolation between steps: a profile between two steps is not a result of either); both
+    wheels, the criterion on all four changes."""
+    L = ["| variant | at (km) | largest depth L / R: base; variant (mm) | change L / R | "
+         "conicity 3 mm L / R: base; variant | change L / R | within 10 % |",
          "|---|---|---|---|---|---|---|"]
     for label, v in variants:
         for km in v.km()[1:]:
             if not np.any(np.abs(base.km() - km) < 1.0):
                 continue
-            d0, d1 = base.at("max_depth_mm", km), v.at("max_depth_mm", km)
-            c0, c1 = base.at("conicity_3mm", km), v.at("conicity_3mm", km)
-            rd, rc = (d1 - d0) / d0, (c1 - c0) / c0
-            ok = "yes" if abs(rd) <= 0.10 and abs(rc) <= 0.10 else "**no**"
-            L.append(f"| {label} | {km:.0f} | {d0:.3f} / {d1:.3f} | {100 * rd:+.1f} % | {c0:.4f} / {c1:.4f} | "
-                     f"{100 * rc:+.1f} % | {ok} |")
+            cells, ok = [], True
+            for col, n in (("max_depth_mm", 3), ("conicity_3mm", 4)):
+                b = [base.at(col, km, right) for right in (False, True)]
+                w = [v.at(col, km, right) for right in (False, True)]
+                ch = [(wi - bi) / bi for wi, bi in zip(w, b)]
+                ok &= all(abs(c) <= 0.10 for c in ch)
+                cells += [f"{b[0]:.{n}f} / {b[1]:.{n}f}; {w[0]:.{n}f} / {w[1]:.{n}f}",
+                          f"{100 * ch[0]:+.1f} / {100 * ch[1]:+.1f} %"]
+            L.append(f"| {label} | {km:.0f} | " + " | ".join(cells) + f" | {'yes' if ok else '**no**'} |")
     return L
+
+
+#: The variants of the first campaigns (before config.json was written), by directory.
+LEGACY_VARIANTS = {"LMA_step12500km": "update step halved (12 500 km)",
+                   "LMA_distance1200m": "distance per case doubled (1200 m)"}
+
+
+def variant_label(base: Run, v: Run) -> str:
+    """What a convergence variant changes against the base campaign, from their config.json."""
+    if v.name in LEGACY_VARIANTS:
+        return LEGACY_VARIANTS[v.name]
+    a, b = (json.loads((r.path / "config.json").read_text()) for r in (base, v))
+    said = []
+    if a.get("step_depth_mm") != b.get("step_depth_mm") or a.get("step_km") != b.get("step_km"):
+        said.append(f"update step {b['step_depth_mm']} mm" if b.get("step_depth_mm")
+                    else f"update step {b['step_km']:.0f} km")
+    da = [c["distance"] for c in a["cases"]]
+    db = [c["distance"] for c in b["cases"]]
+    if da != db:
+        said.append(f"{db[0]:.0f} m per case")
+    if len(a["cases"]) != len(b["cases"]):
+        said.append(f"{len(b['cases'])} cases")
+    return ", ".join(said) or v.name
 
 
 def write_profile(path: Path, pts: np.ndarray):
@@ -274,9 +302,9 @@ def main(argv=None) -> int:
     if "LMA" in runs:
         base = runs["LMA"]
         conv = docs / "convergence"
-        variants = [(lbl, Run(conv / d)) for lbl, d in (("update step halved (12 500 km)", "LMA_step12500km"),
-                                                      ("distance per case doubled (1200 m)", "LMA_distance1200m"))
-                    if (conv / d / "summary.csv").is_file()]
+        dirs = sorted(d for d in conv.glob("*") if (d / "summary.csv").is_file()) if conv.is_dir() else []
+        variants = [(variant_label(base, v), v) for v in map(Run, dirs)
+                    if v.name in LEGACY_VARIANTS or (v.path / "config.json").is_file()]
         if variants:
             lines += ["## Convergence (LMA)", ""] + convergence_table(base, variants) + [""]
         if base.km()[-1] >= 83_000:

@@ -122,6 +122,34 @@ def test_the_depth_step_is_that_of_the_smoothed_increment(tmp_path, width_mm):
     rate = peak * np.exp(-0.5 * (grid / (1e-3 * width_mm)) ** 2)
     rates = np.vstack([rate, 0.5 * rate])                     # the left wheel wears the more
     grids = np.vstack([grid, grid])
-    step = cp.depth_step_m("LMA", grids, grids, rates, 0.1, 2.0, tmp_path)
+    step = cp.depth_step_m("LMA", ["LMA", "LMA"], grids, rates, 0.1, 2.0, tmp_path)
     factor = width_mm / np.hypot(width_mm, 2.0)
     assert step == pytest.approx(0.1e-3 / peak / factor, rel=0.03)
+
+
+def test_wear_moves_onto_the_unworn_grid_along_the_normal(tmp_path):
+    """`to_unworn_grid`: on the unworn profile the identity; from a profile worn by a uniform
+    0.5 mm (normal) the current grid points lie 0.5 mm from their nearest unworn points, and a
+    value moved over stays where it was along the curve — on the flange face (y < −36 mm) too,
+    where moving it by the lateral coordinate would put it 1–2 mm further along the face."""
+    from wheelrailwear import profile_metrics as pm
+    y, z = pm.read_profile("LMA")
+    arc = np.concatenate([[0.0], np.cumsum(np.hypot(np.diff(y), np.diff(z)))])
+    ends = np.interp([-60.0, 50.0], y, arc)
+    grid0 = 1e-3 * np.interp(np.linspace(ends[0], ends[1], 201), arc, y)
+    v = np.sin(np.linspace(0.0, 7.0, 201))
+    assert np.array_equal(cp.to_unworn_grid("LMA", "LMA", grid0, v), v)
+    worn = cp.worn_profile("LMA", np.full(201, 0.5), 2.0, tmp_path / "worn.txt")
+    pts, _, _ = cp.grid_arcs(str(worn), grid0)
+    pts0, s0, poly0 = cp.grid_arcs("LMA", grid0)
+    sigma = cp.project_arc(pts, poly0)
+    near = np.column_stack([np.interp(sigma, s0, pts0[:, 0]), np.interp(sigma, s0, pts0[:, 1])])
+    inner = slice(20, -20)                                   # the depth fades in at the grid's ends
+    dist = np.hypot(*(pts - near).T)[inner]
+    assert np.all(np.abs(dist - 0.5) < 0.02), (dist.min(), dist.max())
+    # a bump at a flange-face point of the worn grid lands where its nearest unworn point is
+    face = int(np.argmin(np.abs(pts[:, 0] + 38.0)))
+    bump = np.exp(-0.5 * ((np.arange(201) - face) / 2.0) ** 2)
+    moved = cp.to_unworn_grid("LMA", str(worn), grid0, bump)
+    at = float(np.interp(np.argmax(moved), np.arange(201), s0))
+    assert abs(at - sigma[face]) < 0.3, (at, sigma[face])
