@@ -122,6 +122,7 @@ class Config:
     step_km: float | None = 25_000.0   # fixed update step, or None with step_depth_mm
     step_depth_mm: float | None = None  # update when the smoothed depth increment reaches this
     milestone_km: float = 25_000.0     # depth-controlled steps also end on every multiple of this
+    resample_seeds: bool = False       # new irregularity seeds at every step (`step_case`)
     cases: list = field(default_factory=line_cases)
     settle_m: float = 100.0            # m of each run before its wear counts
     smoothing_mm: float = 2.0          # σ of the profile update (the FMU's wearSmoothing)
@@ -142,6 +143,17 @@ class Config:
         if (self.step_km is None) == (self.step_depth_mm is None):
             raise ValueError("give exactly one of step_km and step_depth_mm")
         return c
+
+
+def step_case(case: Case, step: int, n_cases: int, resample: bool) -> Case:
+    """The case as step `step` (1, 2, …) runs it: with `resample`, its irregularity seed moves on
+    by the number of cases at every step, so that each step samples new stretches of the line
+    rather than the same 500 m again (with fixed seeds one stretch's rare event — a large
+    alignment defect that throws the wheelset onto its flange — recurs at every step with its
+    case's whole share of the mileage, and the wear it causes feeds back on itself)."""
+    if not resample:
+        return case
+    return Case(**{**asdict(case), "seed": case.seed + (step - 1) * n_cases})
 
 
 # ------------------------------------------------------------------------------------ profiles
@@ -298,7 +310,7 @@ def run_case(task: dict) -> dict:
     t = res.col("t")
     w = t * speed >= task["settle_m"]
     yrel = np.array([res.col(f"ws{j}.yrel")[w] for j in range(1, N_WS + 1)])
-    return {"case": case.name,
+    return {"case": case.name, "seed": case.seed,
             "depth": depth.tolist(),
             "rolled_m": float(rolled),
             "grid": res.info["wear_grid"].tolist(),
@@ -379,7 +391,8 @@ def run(cfg: Config, scheduler: str | None = None, workers: int = 2, resume: boo
             break
         k = state["step"] + 1
         tic = time.perf_counter()
-        tasks = [{"case": asdict(c), "profiles": state["profiles"], "rail": cfg.rail, "fmu": cfg.fmu,
+        tasks = [{"case": asdict(step_case(c, k, len(cfg.cases), cfg.resample_seeds)),
+                  "profiles": state["profiles"], "rail": cfg.rail, "fmu": cfg.fmu,
                   "settle_m": cfg.settle_m, "time_step": cfg.time_step} for c in cfg.cases]
         log(f"step {k}: {len(tasks)} cases from {state['distance_km']:.0f} km")
         results = _map(tasks, scheduler, workers, log)
@@ -511,6 +524,8 @@ def parse_args(argv=None):
     ap.add_argument("--step-km", type=float, default=None, help="fixed update step (km)")
     ap.add_argument("--step-depth-mm", type=float, default=None,
                     help="update when the largest depth increment, smoothed as the update smooths it, reaches this (mm)")
+    ap.add_argument("--resample-seeds", action="store_true",
+                    help="new irregularity seeds at every step (each step samples new stretches of the line)")
     ap.add_argument("--milestone-km", type=float, default=25_000.0,
                     help="depth-controlled steps also end on every multiple of this (km)")
     ap.add_argument("--distance", type=float, default=600.0, help="m per case run (the settling distance included)")
@@ -533,7 +548,8 @@ def main(argv=None) -> int:
     step_km = a.step_km if (a.step_km is not None or a.step_depth_mm is not None) else 25_000.0
     cfg = Config(wheel=a.wheel, rail=a.rail, total_km=a.total_km,
                  step_km=None if a.step_depth_mm is not None else step_km,
-                 step_depth_mm=a.step_depth_mm, milestone_km=a.milestone_km, cases=line_cases(a.distance, a.seeds, a.seed0),
+                 step_depth_mm=a.step_depth_mm, milestone_km=a.milestone_km,
+                 resample_seeds=a.resample_seeds, cases=line_cases(a.distance, a.seeds, a.seed0),
                  settle_m=a.settle, smoothing_mm=a.smoothing * 1.0, out=a.out, work=a.work)
     for c in cfg.cases:
         print("  " + c.describe())

@@ -153,3 +153,16 @@ def test_wear_moves_onto_the_unworn_grid_along_the_normal(tmp_path):
     moved = cp.to_unworn_grid("LMA", str(worn), grid0, bump)
     at = float(np.interp(np.argmax(moved), np.arange(201), s0))
     assert abs(at - sigma[face]) < 0.3, (at, sigma[face])
+
+
+def test_resampled_seeds_are_new_at_every_step():
+    """`step_case`: with `resample_seeds` each step's cases get seeds no other step of the campaign
+    uses (the first step's are the configured ones); without, every step runs the same ones."""
+    cases = cp.line_cases(600.0)
+    seen = set()
+    for k in range(1, 6):
+        seeds = [cp.step_case(c, k, len(cases), True).seed for c in cases]
+        assert not seen & set(seeds)
+        seen |= set(seeds)
+        assert [cp.step_case(c, k, len(cases), False).seed for c in cases] == [c.seed for c in cases]
+    assert [cp.step_case(c, 1, len(cases), True).seed for c in cases] == [c.seed for c in cases]
