@@ -247,15 +247,8 @@ def convergence_table(base: Run, variants: list[tuple[str, Run]]) -> list[str]:
     return L
 
 
-#: The variants of the first campaigns (before config.json was written), by directory.
-LEGACY_VARIANTS = {"LMA_step12500km": "update step halved (12 500 km)",
-                   "LMA_distance1200m": "distance per case doubled (1200 m)"}
-
-
 def variant_label(base: Run, v: Run) -> str:
     """What a convergence variant changes against the base campaign, from their config.json."""
-    if v.name in LEGACY_VARIANTS:
-        return LEGACY_VARIANTS[v.name]
     a, b = (json.loads((r.path / "config.json").read_text()) for r in (base, v))
     said = []
     if a.get("step_depth_mm") != b.get("step_depth_mm") or a.get("step_km") != b.get("step_km"):
@@ -268,6 +261,22 @@ def variant_label(base: Run, v: Run) -> str:
     if len(a["cases"]) != len(b["cases"]):
         said.append(f"{len(b['cases'])} cases")
     return ", ".join(said) or v.name
+
+
+def derailments(run: Run) -> list[str]:
+    """The cases that derailed (the campaign records them, docs/wear-evolution.md §1)."""
+    rows = [(st["step"], st["distance_km"] - st["step_km"], c) for st in run.steps for c in st["cases"]
+            if c.get("derailed")]
+    if not rows:
+        return [f"No case derailed in {len(run.steps)} steps.", ""]
+    L = [f"Derailed cases ({len(rows)} of {sum(len(st['cases']) for st in run.steps)}; the profiles "
+         "they ran on are those at the start of the step):", "",
+         "| step | profiles of (km) | case | seed | x of the car centre (m) | wear counted over (m) |",
+         "|---|---|---|---|---|---|"]
+    for k, km, c in rows:
+        L.append(f"| {k} | {km:.0f} | {c['case']} | {c.get('seed', '—')} | {c['derailed']['x_m']:.1f} | "
+                 f"{c['rolled_m']:.0f} |")
+    return L + [""]
 
 
 def write_profile(path: Path, pts: np.ndarray):
@@ -298,13 +307,14 @@ def main(argv=None) -> int:
                   f"(width {r['band'][2]:.1f} mm, centroid {r['band'][3]:+.1f} mm). Conicity (3 mm) "
                   f"{r['conicity'][0]:.4f} → {r['conicity'][1]:.4f}.", ""]
         lines += evolution_table(run) + [""]
+        lines += derailments(run)
         print(f"{name}: {r}")
     if "LMA" in runs:
         base = runs["LMA"]
         conv = docs / "convergence"
         dirs = sorted(d for d in conv.glob("*") if (d / "summary.csv").is_file()) if conv.is_dir() else []
         variants = [(variant_label(base, v), v) for v in map(Run, dirs)
-                    if v.name in LEGACY_VARIANTS or (v.path / "config.json").is_file()]
+                    if (v.path / "config.json").is_file() and (base.path / "config.json").is_file()]
         if variants:
             lines += ["## Convergence (LMA)", ""] + convergence_table(base, variants) + [""]
         if base.km()[-1] >= 83_000:
