@@ -191,7 +191,7 @@ def worn_profile(unworn: str, depth_mm: np.ndarray, smoothing_mm: float, path: P
 def grid_arcs(profile: str, grid_y_m: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The FMU's wear grid on `profile` (201 points uniform in arc length between the grid's end
     points, docs/fmu.md): the points (n, 2) in mm, their arc coordinates along the profile
-    polyline (mm), and that polyline (m, 2)."""
+    polyline (mm), and that polyline's vertices (M, 2), mm."""
     from . import profile_metrics as pm
 
     y, z = pm.read_profile(profile)
@@ -203,8 +203,8 @@ def grid_arcs(profile: str, grid_y_m: np.ndarray) -> tuple[np.ndarray, np.ndarra
 
 
 def project_arc(points: np.ndarray, poly: np.ndarray) -> np.ndarray:
-    """The arc coordinate (mm) along the polyline `poly` (m, 2) of each point's nearest point on
-    it."""
+    """The arc coordinate (mm) along the polyline `poly` (vertices (M, 2), mm) of each point's
+    nearest point on it."""
     arc = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(poly, axis=0).T))])
     a, d = poly[:-1], np.diff(poly, axis=0)
     len2 = np.maximum((d * d).sum(axis=1), 1e-30)
@@ -226,9 +226,9 @@ def to_unworn_grid(unworn: str, profile: str, grid_y_m: np.ndarray, values: np.n
     0 beyond. (By the lateral coordinate instead, a flange face worn by δ would put its wear
     δ / cos γ away along the face: 2 mm for 0.5 mm at 75°.) On the unworn profile itself the
     identity."""
-    pts0, s0, poly0 = grid_arcs(unworn, grid_y_m)
     if profile == unworn:
-        return np.interp(s0, s0, values)
+        return np.asarray(values, dtype=float)
+    _, s0, poly0 = grid_arcs(unworn, grid_y_m)
     pts, _, _ = grid_arcs(profile, grid_y_m)
     sigma = project_arc(pts, poly0)
     order = np.argsort(sigma, kind="stable")
@@ -424,7 +424,6 @@ def run(cfg: Config, scheduler: str | None = None, workers: int = 2, resume: boo
             step_m = min(step_m, (min(next_km, cfg.total_km) - km0) * 1e3)
         inc = rate * step_m                                       # (2, n) m on the current grids
         if state["total"] is None:
-            state["grid0"] = grid.tolist()
             total = np.zeros_like(grid)
         else:
             total = np.array(state["total"])
