@@ -70,6 +70,8 @@ class Run:
         self.steps = json.loads((path / "steps.json").read_text()) if (path / "steps.json").is_file() else []
         self.profiles = {s: sorted((path / "profiles").glob(f"*_{s}.csv"),
                                    key=lambda p: int(p.name.split("_")[0])) for s in ("left", "right")}
+        cfg = path / "config.json"
+        self.config = json.loads(cfg.read_text()) if cfg.is_file() else None
 
     def km(self) -> np.ndarray:
         return np.array([r["distance_km"] for r in self.rows])
@@ -282,7 +284,7 @@ def convergence_figure(base: Run, variants: list[tuple[str, Run]], out: Path):
     import matplotlib.pyplot as plt
 
     fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
-    for i, (label, r) in enumerate([("base (0.1 mm, 600 m per case)", base)] + variants):
+    for i, (label, r) in enumerate([(f"base ({setup_label(base)})", base)] + variants):
         ax[0].plot(r.km() * 1e-3, r.column("max_depth_mm"), f"C{i}-", lw=1.2, label=label)
         ax[1].plot(r.km() * 1e-3, r.column("conicity_3mm"), f"C{i}-", lw=1.0, marker=".", ms=3, label=label)
     ax[0].set_ylabel("largest depth, left wheel (mm)")
@@ -299,11 +301,10 @@ def convergence_figure(base: Run, variants: list[tuple[str, Run]], out: Path):
 def refinements(runs: list[Run]) -> list[tuple[Run, Run]]:
     """Pairs (u, v) of the convergence runs in which v differs from u only by half the update
     step (same cases and distances): the step halved again, beyond the base's own halving."""
-    cfg = {r.path: json.loads((r.path / "config.json").read_text()) for r in runs}
     pairs = []
     for u in runs:
         for v in runs:
-            a, b = cfg[u.path], cfg[v.path]
+            a, b = u.config, v.config
             if (a.get("step_depth_mm") and b.get("step_depth_mm")
                     and abs(b["step_depth_mm"] - 0.5 * a["step_depth_mm"]) < 1e-12
                     and a["cases"] == b["cases"]):
@@ -311,9 +312,16 @@ def refinements(runs: list[Run]) -> list[tuple[Run, Run]]:
     return pairs
 
 
+def setup_label(run: Run) -> str:
+    """A campaign's update step and distance per case, from its config.json."""
+    c = run.config
+    step = f"{c['step_depth_mm']} mm" if c.get("step_depth_mm") else f"{c['step_km']:.0f} km"
+    return f"{step}, {c['cases'][0]['distance']:.0f} m per case"
+
+
 def variant_label(base: Run, v: Run) -> str:
     """What a convergence variant changes against the base campaign, from their config.json."""
-    a, b = (json.loads((r.path / "config.json").read_text()) for r in (base, v))
+    a, b = base.config, v.config
     said = []
     if a.get("step_depth_mm") != b.get("step_depth_mm") or a.get("step_km") != b.get("step_km"):
         said.append(f"update step {b['step_depth_mm']} mm" if b.get("step_depth_mm")
@@ -453,7 +461,7 @@ def main(argv=None) -> int:
         conv = docs / "convergence"
         dirs = sorted(d for d in conv.glob("*") if (d / "summary.csv").is_file()) if conv.is_dir() else []
         variants = [(variant_label(base, v), v) for v in map(Run, dirs)
-                    if (v.path / "config.json").is_file() and (base.path / "config.json").is_file()]
+                    if v.config is not None and base.config is not None]
         if variants:
             lines += ["## Convergence (LMA)", ""] + convergence_table(base, variants) + [""]
             convergence_figure(base, variants, conv / "convergence.png")

@@ -31,6 +31,7 @@ def _campaign(tmp_path, kms=(0.0, 12_345.0, 25_000.0)):
 
 def test_milestones_and_conditioning(tmp_path):
     run, pts = _campaign(tmp_path)
+    assert run.config is None                             # no config.json: not a convergence run
     assert er.milestones(run) == [0, 2]
     cond = er.conicity_conditioning(run, tmp_path)
     assert [c["km"] for c in cond] == [0.0, 25_000.0]
@@ -74,3 +75,5 @@ def test_refinements_pair_the_runs_that_halve_the_step(tmp_path):
     pairs = [(u.name, v.name) for u, v in er.refinements([c, far, a, b])]
     assert sorted(pairs) == [("a", "b"), ("b", "c")]      # not (a, d): d also changes the distance
     assert er.variant_label(b, c) == "update step 0.025 mm"
+    assert er.variant_label(a, far) == "update step 0.05 mm, 1200 m per case"
+    assert er.setup_label(a) == "0.1 mm, 600 m per case"   # the figure's base label, from its config
