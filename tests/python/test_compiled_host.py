@@ -88,3 +88,56 @@ def test_the_compiled_host_is_the_python_cosimulation_on_a_curve_and_balances_it
     for j in range(1, N_WS + 1):
         assert host.col(f"ws{j}.yrel")[w].mean() < -1e-3
         assert host.col(f"ws{j}.load.right")[w].mean() > host.col(f"ws{j}.load.left")[w].mean()
+
+
+def test_the_compiled_host_ends_with_the_process_that_started_it(tmp_path):
+    """A campaign's worker killed in the middle of a case takes its host with it (the host arms
+    Linux's parent-death signal): the host of a 3 km run, whose parent is killed with SIGKILL as
+    soon as the host is running, is gone within 5 s, not at the end of its run (≈ 30 s)."""
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    script = tmp_path / "parent.py"
+    script.write_text(
+        "from wheelrailwear import compiled, cosim\n"
+        "from wheelrailwear import irregularity as irr\n"
+        "cfg = cosim.RunConfig(distance=3000.0, step=1e-3, integrator='rk4', record_every=100)\n"
+        "track = irr.generate_german(cfg.x_start + 3020.0, seed=1, ramp=20.0, ramp_start=cfg.x_start + 20.0)\n"
+        "compiled.run_compiled(track, cfg, cosim.default_fmu_parameters('curved'), log=lambda m: None)\n")
+    parent = subprocess.Popen([sys.executable, str(script)])
+    host = None
+
+    def children():
+        for p in os.listdir("/proc"):
+            try:
+                stat = open(f"/proc/{p}/stat").read()
+            except (OSError, ValueError):
+                continue
+            name, rest = stat[stat.index("(") + 1:stat.rindex(")")], stat[stat.rindex(")") + 2:].split()
+            if int(rest[1]) == parent.pid and name == "wrw_vehicle":
+                yield int(p)
+
+    try:
+        deadline = time.monotonic() + 120.0
+        while host is None and time.monotonic() < deadline and parent.poll() is None:
+            host = next(children(), None)
+            time.sleep(0.05)
+        assert host is not None, "the parent never started the compiled host"
+        time.sleep(0.5)
+        assert os.path.exists(f"/proc/{host}"), "the host ended before its parent was killed"
+        parent.send_signal(signal.SIGKILL)
+        parent.wait()
+        deadline = time.monotonic() + 5.0
+        while os.path.exists(f"/proc/{host}") and time.monotonic() < deadline:
+            time.sleep(0.05)
+        # a zombie reaped by init also counts as gone; read its state when it is still listed
+        gone = not os.path.exists(f"/proc/{host}") or open(f"/proc/{host}/stat").read().split(")")[1].split()[0] == "Z"
+        assert gone, "the compiled host outlived its parent by more than 5 s"
+    finally:
+        if parent.poll() is None:
+            parent.kill()
+        if host is not None and os.path.exists(f"/proc/{host}"):
+            os.kill(host, signal.SIGKILL)

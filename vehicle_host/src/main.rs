@@ -141,7 +141,25 @@ fn run(spec_path: &str, out: &Path) -> Result<i32, String> {
     Ok(if r.failure.is_some() { 3 } else { 0 })
 }
 
+/// Ends this host with the process that started it. A campaign's Dask worker that is killed in
+/// the middle of a case (a cluster closed, a campaign interrupted) would otherwise leave its host
+/// running, orphaned, to the end of the case. Linux's parent-death signal does it; the second
+/// `getppid` catches a parent that died before the signal was armed.
+fn end_with_parent() {
+    #[cfg(target_os = "linux")]
+    // SAFETY: getppid and prctl(PR_SET_PDEATHSIG) take no pointers and cannot fail in a way that
+    // matters here (a failed prctl leaves the host as it was before this change).
+    unsafe {
+        let parent = libc::getppid();
+        libc::prctl(libc::PR_SET_PDEATHSIG, libc::SIGTERM);
+        if libc::getppid() != parent {
+            std::process::exit(2);
+        }
+    }
+}
+
 fn main() {
+    end_with_parent();
     let a: Vec<String> = std::env::args().collect();
     if a.len() != 3 {
         eprintln!("usage: wrw_vehicle SPEC.json OUT_DIR");
