@@ -298,17 +298,23 @@ def convergence_figure(base: Run, variants: list[tuple[str, Run]], out: Path):
     plt.close(fig)
 
 
-def refinements(runs: list[Run]) -> list[tuple[Run, Run]]:
-    """Pairs (u, v) of the convergence runs in which v differs from u only by half the update
-    step (same cases and distances): the step halved again, beyond the base's own halving."""
+def refinements(runs: list[Run]) -> list[tuple[Run, Run, str]]:
+    """Triples (u, v, what) of the convergence runs in which v refines u in one way only: half the
+    update step on the same cases ("Halving the step again"), or twice the distance of every case
+    at the same step ("Doubling the distance again"); the refinements beyond the base's own."""
     pairs = []
     for u in runs:
         for v in runs:
             a, b = u.config, v.config
+            same_names = [c["name"] for c in a["cases"]] == [c["name"] for c in b["cases"]]
             if (a.get("step_depth_mm") and b.get("step_depth_mm")
                     and abs(b["step_depth_mm"] - 0.5 * a["step_depth_mm"]) < 1e-12
                     and a["cases"] == b["cases"]):
-                pairs.append((u, v))
+                pairs.append((u, v, "Halving the step again"))
+            elif (a.get("step_depth_mm") == b.get("step_depth_mm") and a.get("step_km") == b.get("step_km")
+                  and same_names and all(abs(cb["distance"] - 2.0 * ca["distance"]) < 1e-9
+                                         for ca, cb in zip(a["cases"], b["cases"]))):
+                pairs.append((u, v, "Doubling the distance again"))
     return pairs
 
 
@@ -467,8 +473,8 @@ def main(argv=None) -> int:
             convergence_figure(base, variants, conv / "convergence.png")
             lines += ["The largest depth and the 3 mm conicity of the base and its variants against "
                       "distance: convergence/convergence.png.", ""]
-            for u, v in refinements([r for _, r in variants]):
-                lines += [f"## Halving the step again: {v.name} against {u.name}", ""]
+            for u, v, what in refinements([r for _, r in variants]):
+                lines += [f"## {what}: {v.name} against {u.name}", ""]
                 lines += convergence_table(u, [(variant_label(u, v), v)]) + [""]
         if base.km()[-1] >= 83_000:
             p = base.profile_at(83_000.0, "left")

@@ -61,7 +61,7 @@ def test_shape_difference(tmp_path):
     assert er.shape_difference(pts, tilted) == pytest.approx(1e-3 * np.std(y), rel=1e-6)
 
 
-def test_refinements_pair_the_runs_that_halve_the_step(tmp_path):
+def test_refinements_pair_the_runs_that_halve_the_step_or_double_the_distance(tmp_path):
     import json
 
     def run(name, depth, distance):
@@ -72,8 +72,9 @@ def test_refinements_pair_the_runs_that_halve_the_step(tmp_path):
         return er.Run(d)
 
     a, b, c, far = run("a", 0.1, 600.0), run("b", 0.05, 600.0), run("c", 0.025, 600.0), run("d", 0.05, 1200.0)
-    pairs = [(u.name, v.name) for u, v in er.refinements([c, far, a, b])]
-    assert sorted(pairs) == [("a", "b"), ("b", "c")]      # not (a, d): d also changes the distance
+    pairs = [(u.name, v.name, what.split()[0]) for u, v, what in er.refinements([c, far, a, b])]
+    # not (a, d): d changes the step and the distance; (b, d) doubles the distance only
+    assert sorted(pairs) == [("a", "b", "Halving"), ("b", "c", "Halving"), ("b", "d", "Doubling")]
     assert er.variant_label(b, c) == "update step 0.025 mm"
     assert er.variant_label(a, far) == "update step 0.05 mm, 1200 m per case"
     assert er.setup_label(a) == "0.1 mm, 600 m per case"   # the figure's base label, from its config
