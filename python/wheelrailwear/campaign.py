@@ -25,7 +25,8 @@ Here:
   increment of either wheel reaches `step_depth_mm` after the update's smoothing
   (`depth_step_m`; the reference studies' criterion, Jendel 2002: about 0.1 mm);
 - **checkpoint** after every step (the state JSON and the profiles); `resume=True` continues from
-  the last one.
+  the last one (a step interrupted in the middle is rerun whole; its cases' compiled hosts end with
+  their worker).
 
 Outputs in `out` (docs/evolution/<WHEEL>/): summary.csv (one row per step: distance_km,
 max_depth_mm, worn_area_mm2, conicity_3mm, conicity_2mm, flange_thickness_mm, qR_mm — left wheel;
