@@ -143,8 +143,9 @@ fn run(spec_path: &str, out: &Path) -> Result<i32, String> {
 
 /// Ends this host with the process that started it. A campaign's Dask worker that is killed in
 /// the middle of a case (a cluster closed, a campaign interrupted) would otherwise leave its host
-/// running, orphaned, to the end of the case. Linux's parent-death signal does it; the second
-/// `getppid` catches a parent that died before the signal was armed.
+/// running, orphaned, to the end of the case. Linux's parent-death signal does it (it follows the
+/// thread that started the host, which waits for it); the second `getppid` catches a parent that
+/// died while the signal was being armed.
 fn end_with_parent() {
     #[cfg(target_os = "linux")]
     // SAFETY: getppid and prctl(PR_SET_PDEATHSIG) take no pointers and cannot fail in a way that
