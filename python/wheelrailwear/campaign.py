@@ -24,14 +24,16 @@ Here:
 - the **step size**: a fixed distance (`step_km`), or the distance at which the largest depth
   increment of either wheel reaches `step_depth_mm` after the update's smoothing
   (`depth_step_m`; the reference studies' criterion, Jendel 2002: about 0.1 mm);
-- **checkpoint** after every step (the state JSON and the profiles); `resume=True` continues from
-  the last one (a step interrupted in the middle is rerun whole; its cases' compiled hosts end with
-  their worker).
+- **checkpoint** after every step: `out`/checkpoint.json (the total depth and every row, the
+  profiles by name) beside the outputs, so a campaign continues from its committed outputs alone;
+  `resume=True` continues from the last step (a step interrupted in the middle is rerun whole; its
+  cases' compiled hosts end with their worker; the current profiles are made again from the total
+  where the work folder lacks them).
 
 Outputs in `out` (docs/evolution/<WHEEL>/): summary.csv (one row per step: distance_km,
 max_depth_mm, worn_area_mm2, conicity_3mm, conicity_2mm, flange_thickness_mm, qR_mm — left wheel;
-summary_right.csv the same for the right wheel), profiles/<KKK>_<km>km_{left,right}.csv, and the
-per-case rates of each step in steps.json.
+summary_right.csv the same for the right wheel), profiles/<KKK>_<km>km_{left,right}.csv, the
+per-case rates of each step in steps.json, and the checkpoint (checkpoint.json).
 """
 
 from __future__ import annotations
@@ -130,7 +132,7 @@ class Config:
     time_step: float = 1e-3            # s, the vehicle run's communication step
     fmu: str = str(cosim.DEFAULT_FMU)
     out: str = ""                      # docs/evolution/<WHEEL>/ by default
-    work: str = ""                     # results/evolution/<WHEEL>/ by default (checkpoints)
+    work: str = ""                     # results/evolution/<WHEEL>/ by default (current profiles)
 
     def resolved(self) -> "Config":
         name = Path(self.wheel).stem if os.path.sep in self.wheel else self.wheel
@@ -350,8 +352,36 @@ def _map(tasks, scheduler: str | None, workers: int, log):
             cluster.close()
 
 
-def _state_path(work: Path) -> Path:
-    return work / "state.json"
+#: The checkpoint, in the output folder beside the results it continues: the state without its
+#: steps (those are steps.json) and with the profiles by file name, so a campaign resumes from its
+#: committed outputs alone, in another clone or on another machine.
+CHECKPOINT = "checkpoint.json"
+
+
+def _load_state(cfg: Config, work: Path, out: Path) -> dict | None:
+    """The checkpoint to resume from: out/checkpoint.json, else an older campaign's
+    work/state.json, else None. The current profiles are the unworn one or files of work/profiles;
+    one that is not there (another work folder, a fresh clone) is made again from the total depth,
+    as the step that wrote it made it (`worn_profile`), so the campaign continues bit for bit."""
+    if (out / CHECKPOINT).is_file():
+        state = json.loads((out / CHECKPOINT).read_text())
+        steps = json.loads((out / "steps.json").read_text()) if (out / "steps.json").is_file() else []
+        state["steps"] = [s for s in steps if s["step"] <= state["step"]]  # steps.json is written first
+    elif (work / "state.json").is_file():
+        state = json.loads((work / "state.json").read_text())
+    else:
+        return None
+    profiles = []
+    for s, p in enumerate(state["profiles"]):
+        if p == cfg.wheel:
+            profiles.append(p)                                    # the unworn profile
+            continue
+        path = work / "profiles" / Path(p).name
+        if not path.is_file():
+            worn_profile(cfg.wheel, 1e3 * np.array(state["total"][s]), cfg.smoothing_mm, path)
+        profiles.append(str(path))
+    state["profiles"] = profiles
+    return state
 
 
 def run(cfg: Config, scheduler: str | None = None, workers: int = 2, resume: bool = True,
@@ -366,15 +396,12 @@ def run(cfg: Config, scheduler: str | None = None, workers: int = 2, resume: boo
     (out / "profiles").mkdir(parents=True, exist_ok=True)
     unworn = cfg.wheel
     unworn_pts = unworn_points(unworn)
-    state_file = _state_path(work)
-    if resume and state_file.is_file():
-        state = json.loads(state_file.read_text())
+    state = _load_state(cfg, work, out) if resume else None
+    if state is not None:
         if not _same_campaign(state["config"], _config_key(cfg)):
-            raise RuntimeError(f"{state_file} belongs to another campaign configuration; "
-                               "remove it or run with --no-resume")
+            raise RuntimeError(f"the checkpoint in {out} (or {work}) belongs to another campaign "
+                               "configuration; remove it or run with --no-resume")
         state["config"] = _config_key(cfg)
-        # a checkpoint of an earlier version may hold relative profile paths
-        state["profiles"] = [str(Path(p).resolve()) if os.path.sep in p else p for p in state["profiles"]]
         log(f"resuming {cfg.wheel} at step {state['step']} ({state['distance_km']:.0f} km)")
     else:
         n = None
@@ -502,9 +529,6 @@ def _write_profile_csv(path: Path, pts: np.ndarray):
 
 
 def _save(state: dict, work: Path, out: Path):
-    tmp = _state_path(work).with_suffix(".tmp")
-    tmp.write_text(json.dumps(state))
-    tmp.replace(_state_path(work))
     for rows, name in ((state["rows"], "summary.csv"), (state["rows_right"], "summary_right.csv")):
         with (out / name).open("w", newline="") as f:
             w = csv.writer(f)
@@ -513,6 +537,13 @@ def _save(state: dict, work: Path, out: Path):
                 w.writerow([f"{r[c]:.6g}" if isinstance(r[c], float) else r[c] for c in SUMMARY_COLUMNS])
     (out / "steps.json").write_text(json.dumps(state["steps"], indent=1))
     (out / "config.json").write_text(json.dumps(state["config"], indent=1))
+    # the checkpoint last and whole (a step counts once it is here; JSON keeps every digit)
+    check = {k: v for k, v in state.items() if k != "steps"}
+    check["profiles"] = [Path(p).name if Path(p).parent == work / "profiles" else p
+                         for p in state["profiles"]]
+    tmp = out / (CHECKPOINT + ".tmp")
+    tmp.write_text(json.dumps(check))
+    tmp.replace(out / CHECKPOINT)
 
 
 # ------------------------------------------------------------------------------------ CLI

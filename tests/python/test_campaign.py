@@ -1,11 +1,13 @@
 """The wear-evolution campaign (wheelrailwear.campaign) on Dask: a small campaign — two update
 steps of 25 000 km over two short cases (straight track and an R = 7000 m curve) — gives results
 bit-identical on a LocalCluster of 2 worker processes and run serially (the line's rate is summed
-in the cases' order, every task is deterministic); it resumes from its checkpoint; its outputs have
-the documented columns and the profiles it writes are wheel profiles the FMU reads."""
+in the cases' order, every task is deterministic); it resumes from the checkpoint in its output
+folder alone; its outputs have the documented columns and the profiles it writes are wheel
+profiles the FMU reads."""
 
 import csv
 import json
+import shutil
 import subprocess
 import sys
 import textwrap
@@ -28,9 +30,12 @@ SCRIPT = textwrap.dedent('''
                  cp.Case("R7000L-1", 7000.0, 1, 2, 250.0, 0.4)]
         cfg = cp.Config(wheel="LMA", total_km=50_000.0, step_km=25_000.0, cases=cases, settle_m=100.0,
                         out=base + "/out", work=base + "/work")
-        st = cp.run(cfg, workers=workers, resume=True, log=lambda m: None,
+        log = []
+        st = cp.run(cfg, workers=workers, resume=True, log=log.append,
                     max_steps=None if steps == "all" else int(steps))
-        print(json.dumps({"step": st["step"], "total": st["total"], "rows": st["rows"]}))
+        print(json.dumps({"step": st["step"], "total": st["total"], "rows": st["rows"],
+                          "resumed": [m for m in log if m.startswith("resuming")],
+                          "wall_s": [s["wall_s"] for s in st["steps"]]}))
 
     if __name__ == "__main__":   # Dask's worker processes re-import the main module
         main()
@@ -48,10 +53,15 @@ def _run(tmp_path, workers, base, steps="all"):
 
 def test_a_small_campaign_is_bit_identical_on_dask_and_serially_and_resumes(tmp_path):
     dask = _run(tmp_path, 2, tmp_path / "dask")
-    # serially, in two sessions: one step, then resumed from the checkpoint
+    # serially, in two sessions: one step, then resumed from the checkpoint in the output folder
+    # alone (the work folder with the current profiles deleted, as in a fresh clone)
     first = _run(tmp_path, 0, tmp_path / "serial", steps="1")
     assert first["step"] == 1
+    assert (tmp_path / "serial" / "out" / cp.CHECKPOINT).is_file()
+    shutil.rmtree(tmp_path / "serial" / "work")
     serial = _run(tmp_path, 0, tmp_path / "serial")
+    assert serial["resumed"] == ["resuming LMA at step 1 (25000 km)"], serial["resumed"]
+    assert serial["wall_s"][:1] == first["wall_s"]   # step 1 was not run again
     assert serial["step"] == 2 == dask["step"]
     assert serial["total"] == dask["total"]          # bit for bit (JSON keeps every digit)
     assert serial["rows"] == dask["rows"]
