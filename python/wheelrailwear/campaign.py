@@ -489,11 +489,11 @@ def run(cfg: Config, scheduler: str | None = None, workers: int = 2, resume: boo
 def _same_campaign(a: dict, b: dict) -> bool:
     """Whether two configurations are one campaign: equal but for the total distance (a campaign
     resumed with a larger --total-km is extended; a field added since a checkpoint was written
-    takes its default)."""
+    takes its default) and for where the FMU is (older checkpoints hold its path)."""
     defaults = _config_key(Config())
 
     def strip(d):
-        d = {k: v for k, v in {**defaults, **d}.items() if k != "total_km"}
+        d = {k: v for k, v in {**defaults, **d}.items() if k not in ("total_km", "fmu")}
         d["cases"] = [asdict(Case(**c)) for c in d.get("cases", [])]
         return d
 
@@ -503,8 +503,8 @@ def _same_campaign(a: dict, b: dict) -> bool:
 def _config_key(cfg: Config) -> dict:
     d = asdict(cfg)
     d["cases"] = [asdict(c) for c in cfg.cases]
-    d.pop("out", None)
-    d.pop("work", None)
+    for where in ("out", "work", "fmu"):      # where things are, not what the campaign is
+        d.pop(where, None)
     return json.loads(json.dumps(d))
 
 

@@ -81,6 +81,9 @@ def test_a_campaign_is_extended_by_a_larger_total_but_not_changed_otherwise():
     other = cp._config_key(cp.Config(total_km=50_000.0, step_km=10_000.0, cases=cp.line_cases(300.0)))
     assert cp._same_campaign(a, longer)
     assert not cp._same_campaign(a, other)
+    # another clone's FMU is the same campaign (older checkpoints hold the FMU's path)
+    assert "fmu" not in a
+    assert cp._same_campaign({**a, "fmu": "/elsewhere/WheelRailWear.fmu"}, longer)
 
 
 def test_relative_output_folders_become_absolute_for_the_fmu():
