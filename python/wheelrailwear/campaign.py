@@ -535,15 +535,20 @@ def _save(state: dict, work: Path, out: Path):
             w.writerow(SUMMARY_COLUMNS)
             for r in rows:
                 w.writerow([f"{r[c]:.6g}" if isinstance(r[c], float) else r[c] for c in SUMMARY_COLUMNS])
-    (out / "steps.json").write_text(json.dumps(state["steps"], indent=1))
-    (out / "config.json").write_text(json.dumps(state["config"], indent=1))
-    # the checkpoint last and whole (a step counts once it is here; JSON keeps every digit)
+    _write_whole(out / "steps.json", json.dumps(state["steps"], indent=1))
+    _write_whole(out / "config.json", json.dumps(state["config"], indent=1))
+    # the checkpoint last (a step counts once it is here; JSON keeps every digit)
     check = {k: v for k, v in state.items() if k != "steps"}
     check["profiles"] = [Path(p).name if Path(p).parent == work / "profiles" else p
                          for p in state["profiles"]]
-    tmp = out / (CHECKPOINT + ".tmp")
-    tmp.write_text(json.dumps(check))
-    tmp.replace(out / CHECKPOINT)
+    _write_whole(out / CHECKPOINT, json.dumps(check))
+
+
+def _write_whole(path: Path, text: str):
+    """Write a file so that a stopped campaign leaves it old or new, never cut."""
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(text)
+    tmp.replace(path)
 
 
 # ------------------------------------------------------------------------------------ CLI
