@@ -324,32 +324,45 @@ def run_case(task: dict) -> dict:
 
 
 # ------------------------------------------------------------------------------------ the loop
-def _map(tasks, scheduler: str | None, workers: int, log):
-    """Run the tasks: serially (workers 0), on a LocalCluster of `workers` processes, or on the
-    Dask scheduler at `scheduler`; results in the tasks' order."""
-    if workers == 0 and not scheduler:
-        return [run_case(t) for t in tasks]
-    from dask.distributed import Client, LocalCluster, as_completed
+class _Runner:
+    """Runs a step's tasks, results in the tasks' order: serially (workers 0), on a LocalCluster
+    of `workers` processes, or on the Dask scheduler at `scheduler`. One cluster (or client) for the
+    whole campaign: its workers start once, not at every step (≈ 2.5 s a step on the 2-core VM),
+    and keep the FMU they extracted (`compiled.extracted_fmu`). A context manager: leaving it
+    closes the client and the cluster."""
 
-    if scheduler:
-        client = Client(scheduler)
-        cluster = None
-    else:
-        cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                               dashboard_address=None)
-        client = Client(cluster)
-    try:
-        futures = client.map(run_case, tasks, pure=False)
+    def __init__(self, scheduler: str | None, workers: int, log):
+        self.scheduler, self.workers, self.log = scheduler, workers, log
+        self.client, self.cluster = None, None
+
+    def map(self, tasks: list) -> list:
+        if self.workers == 0 and not self.scheduler:
+            return [run_case(t) for t in tasks]
+        from dask.distributed import Client, LocalCluster, as_completed
+
+        if self.client is None:                    # at the first step, not before
+            if self.scheduler:
+                self.client = Client(self.scheduler)
+            else:
+                self.cluster = LocalCluster(n_workers=self.workers, threads_per_worker=1,
+                                            processes=True, dashboard_address=None)
+                self.client = Client(self.cluster)
+        futures = self.client.map(run_case, tasks, pure=False)
         done, tic = 0, time.perf_counter()
         for _ in as_completed(futures):
             done += 1
             el = time.perf_counter() - tic
-            log(f"    cases {done}/{len(tasks)} done, {el:.0f} s, ETA {el / done * (len(tasks) - done):.0f} s")
-        return client.gather(futures)
-    finally:
-        client.close()
-        if cluster is not None:
-            cluster.close()
+            self.log(f"    cases {done}/{len(tasks)} done, {el:.0f} s, ETA {el / done * (len(tasks) - done):.0f} s")
+        return self.client.gather(futures)
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        if self.client is not None:
+            self.client.close()
+        if self.cluster is not None:
+            self.cluster.close()
 
 
 #: The checkpoint, in the output folder beside the results it continues: the state without its
@@ -414,74 +427,75 @@ def run(cfg: Config, scheduler: str | None = None, workers: int = 2, resume: boo
         _write_profile_csv(out / "profiles" / "000_0km_right.csv", unworn_pts)
         del n
     done_steps = 0
-    while state["distance_km"] < cfg.total_km - 1e-6:
-        if max_steps is not None and done_steps >= max_steps:
-            break
-        k = state["step"] + 1
-        tic = time.perf_counter()
-        tasks = [{"case": asdict(step_case(c, k, len(cfg.cases), cfg.resample_seeds)),
-                  "profiles": state["profiles"], "rail": cfg.rail, "fmu": cfg.fmu,
-                  "settle_m": cfg.settle_m, "time_step": cfg.time_step} for c in cfg.cases]
-        log(f"step {k}: {len(tasks)} cases from {state['distance_km']:.0f} km")
-        results = _map(tasks, scheduler, workers, log)
-        # the line's rate per wheel side (m per m rolled) on the current profiles' grids
-        grid = np.array(results[0]["grid"])                      # (2, n), mm? (FMU: m)
-        rate = np.zeros_like(grid)
-        wsum = 0.0
-        for c, r in zip(cfg.cases, results):
-            if r["derailed"]:
-                log(f"    case {c.name} derailed at x = {r['derailed']['x_m']:.1f} m "
-                    f"({r['rolled_m']:.0f} m of wear counted)")
-            if r["rolled_m"] <= 0.0:
-                continue                                          # no wear sample: not weighted
-            d = np.array(r["depth"])                              # (4, 2, n) m
-            rate += c.weight * d.mean(axis=0) / r["rolled_m"]
-            wsum += c.weight
-        if wsum <= 0.0:
-            raise RuntimeError(f"step {k}: no case rolled past its settling distance")
-        rate /= wsum
-        # the step's distance
-        if cfg.step_km is not None:
-            step_m = min(cfg.step_km, cfg.total_km - state["distance_km"]) * 1e3
-        else:
-            step_m = depth_step_m(unworn, state["profiles"], grid, rate, cfg.step_depth_mm,
-                                  cfg.smoothing_mm, work / "profiles")
-            # ... and ends on the next milestone (variants of a campaign then share those distances)
-            km0 = state["distance_km"]
-            next_km = (np.floor(km0 / cfg.milestone_km + 1e-9) + 1.0) * cfg.milestone_km
-            step_m = min(step_m, (min(next_km, cfg.total_km) - km0) * 1e3)
-        inc = rate * step_m                                       # (2, n) m on the current grids
-        if state["total"] is None:
-            total = np.zeros_like(grid)
-        else:
-            total = np.array(state["total"])
-        for s in range(2):
-            # from the current profile's grid to the unworn one's, along the profile normal
-            total[s] += to_unworn_grid(unworn, state["profiles"][s], grid[s], inc[s])
-        state["total"] = total.tolist()
-        state["distance_km"] += step_m * 1e-3
-        state["step"] = k
-        km = state["distance_km"]
-        new = []
-        for s, tag in enumerate(("left", "right")):
-            p = work / "profiles" / f"{k:03d}_{km:.0f}km_{tag}.txt"
-            worn_profile(unworn, 1e3 * total[s], cfg.smoothing_mm, p)
-            new.append(str(p))
-            pts = np.loadtxt(p, delimiter=",", skiprows=1)
-            _write_profile_csv(out / "profiles" / f"{k:03d}_{km:.0f}km_{tag}.csv", pts)
-        state["profiles"] = new
-        state["rows"].append(_measures(pm, unworn, new[0], unworn_pts, km, cfg.rail))
-        state["rows_right"].append(_measures(pm, unworn, new[1], unworn_pts, km, cfg.rail))
-        state["steps"].append({"step": k, "distance_km": km, "step_km": step_m * 1e-3,
-                               "max_increment_mm": float(1e3 * inc.max()),
-                               "cases": [{k2: v for k2, v in r.items() if k2 not in ("depth", "grid")}
-                                         for r in results],
-                               "wall_s": time.perf_counter() - tic})
-        _save(state, work, out)
-        row = state["rows"][-1]
-        log(f"step {k} done: {km:.0f} km, max depth {row['max_depth_mm']:.3f} mm, conicity (3 mm) "
-            f"{row['conicity_3mm']:.4f}, {time.perf_counter() - tic:.0f} s")
-        done_steps += 1
+    with _Runner(scheduler, workers, log) as runner:
+        while state["distance_km"] < cfg.total_km - 1e-6:
+            if max_steps is not None and done_steps >= max_steps:
+                break
+            k = state["step"] + 1
+            tic = time.perf_counter()
+            tasks = [{"case": asdict(step_case(c, k, len(cfg.cases), cfg.resample_seeds)),
+                      "profiles": state["profiles"], "rail": cfg.rail, "fmu": cfg.fmu,
+                      "settle_m": cfg.settle_m, "time_step": cfg.time_step} for c in cfg.cases]
+            log(f"step {k}: {len(tasks)} cases from {state['distance_km']:.0f} km")
+            results = runner.map(tasks)
+            # the line's rate per wheel side (m per m rolled) on the current profiles' grids
+            grid = np.array(results[0]["grid"])                      # (2, n), mm? (FMU: m)
+            rate = np.zeros_like(grid)
+            wsum = 0.0
+            for c, r in zip(cfg.cases, results):
+                if r["derailed"]:
+                    log(f"    case {c.name} derailed at x = {r['derailed']['x_m']:.1f} m "
+                        f"({r['rolled_m']:.0f} m of wear counted)")
+                if r["rolled_m"] <= 0.0:
+                    continue                                          # no wear sample: not weighted
+                d = np.array(r["depth"])                              # (4, 2, n) m
+                rate += c.weight * d.mean(axis=0) / r["rolled_m"]
+                wsum += c.weight
+            if wsum <= 0.0:
+                raise RuntimeError(f"step {k}: no case rolled past its settling distance")
+            rate /= wsum
+            # the step's distance
+            if cfg.step_km is not None:
+                step_m = min(cfg.step_km, cfg.total_km - state["distance_km"]) * 1e3
+            else:
+                step_m = depth_step_m(unworn, state["profiles"], grid, rate, cfg.step_depth_mm,
+                                      cfg.smoothing_mm, work / "profiles")
+                # ... and ends on the next milestone (variants of a campaign then share those distances)
+                km0 = state["distance_km"]
+                next_km = (np.floor(km0 / cfg.milestone_km + 1e-9) + 1.0) * cfg.milestone_km
+                step_m = min(step_m, (min(next_km, cfg.total_km) - km0) * 1e3)
+            inc = rate * step_m                                       # (2, n) m on the current grids
+            if state["total"] is None:
+                total = np.zeros_like(grid)
+            else:
+                total = np.array(state["total"])
+            for s in range(2):
+                # from the current profile's grid to the unworn one's, along the profile normal
+                total[s] += to_unworn_grid(unworn, state["profiles"][s], grid[s], inc[s])
+            state["total"] = total.tolist()
+            state["distance_km"] += step_m * 1e-3
+            state["step"] = k
+            km = state["distance_km"]
+            new = []
+            for s, tag in enumerate(("left", "right")):
+                p = work / "profiles" / f"{k:03d}_{km:.0f}km_{tag}.txt"
+                worn_profile(unworn, 1e3 * total[s], cfg.smoothing_mm, p)
+                new.append(str(p))
+                pts = np.loadtxt(p, delimiter=",", skiprows=1)
+                _write_profile_csv(out / "profiles" / f"{k:03d}_{km:.0f}km_{tag}.csv", pts)
+            state["profiles"] = new
+            state["rows"].append(_measures(pm, unworn, new[0], unworn_pts, km, cfg.rail))
+            state["rows_right"].append(_measures(pm, unworn, new[1], unworn_pts, km, cfg.rail))
+            state["steps"].append({"step": k, "distance_km": km, "step_km": step_m * 1e-3,
+                                   "max_increment_mm": float(1e3 * inc.max()),
+                                   "cases": [{k2: v for k2, v in r.items() if k2 not in ("depth", "grid")}
+                                             for r in results],
+                                   "wall_s": time.perf_counter() - tic})
+            _save(state, work, out)
+            row = state["rows"][-1]
+            log(f"step {k} done: {km:.0f} km, max depth {row['max_depth_mm']:.3f} mm, conicity (3 mm) "
+                f"{row['conicity_3mm']:.4f}, {time.perf_counter() - tic:.0f} s")
+            done_steps += 1
     _save(state, work, out)
     return state
 

@@ -16,6 +16,7 @@ import os
 import shutil
 import subprocess
 import tempfile
+import threading
 from pathlib import Path
 
 import numpy as np
@@ -114,16 +115,52 @@ def _track_spec(track, workdir: Path) -> dict:
     return spec
 
 
+#: The FMUs this process has read: {(path, mtime_ns, size): (model description, folder)}. A
+#: campaign's worker runs hundreds of cases on one FMU; reading its model description (≈ 2 500
+#: variables) and unzipping it cost ≈ 0.3 s a case, so each is done once per process and again
+#: when the file changes.
+_EXTRACTED: dict = {}
+_EXTRACTED_LOCK = threading.Lock()
+
+
+def extracted_fmu(fmu_path) -> tuple:
+    """(model description, folder) of the FMU at `fmu_path`, cached (above). The folder, which the
+    host only reads, is named after the file's path, time and size, in the temporary directory:
+    processes share it (one extracts into a folder of its own and renames it into place), and one
+    FMU build leaves one folder, not one per run."""
+    import hashlib
+
+    import fmpy
+
+    fmu_path = Path(fmu_path).resolve()
+    st = fmu_path.stat()
+    key = (str(fmu_path), st.st_mtime_ns, st.st_size)
+    with _EXTRACTED_LOCK:
+        hit = _EXTRACTED.get(key)
+        if hit is None or not (hit[1] / "modelDescription.xml").is_file():
+            md = hit[0] if hit else fmpy.read_model_description(str(fmu_path))
+            tag = hashlib.sha256(repr(key).encode()).hexdigest()[:16]
+            unzip = Path(tempfile.gettempdir()) / f"wrw_fmu_{tag}"
+            if not (unzip / "modelDescription.xml").is_file():
+                part = Path(tempfile.mkdtemp(prefix=f"wrw_fmu_{tag}_"))
+                fmpy.extract(str(fmu_path), str(part))
+                try:
+                    part.rename(unzip)
+                except OSError:                 # another process was first: use its folder
+                    shutil.rmtree(part, ignore_errors=True)
+                    if not (unzip / "modelDescription.xml").is_file():
+                        raise RuntimeError(f"{unzip}: exists but holds no extracted FMU")
+            _EXTRACTED[key] = (md, unzip)
+        return _EXTRACTED[key]
+
+
 def compiled_spec(model: VehicleModel, track, cfg: "cosim.RunConfig", fmu_path, drive_parameters: dict,
                   shadow_parameters: dict | None, workdir: Path, name: str = "") -> dict:
-    """SPEC.json of a run (the FMU extracted into workdir/fmu)."""
-    import fmpy
+    """SPEC.json of a run (the FMU as `extracted_fmu` extracted it)."""
     from .standin import StandInParams
 
     fmu_path = Path(fmu_path).resolve()
-    md = fmpy.read_model_description(str(fmu_path))
-    unzip = workdir / "fmu"
-    fmpy.extract(str(fmu_path), str(unzip))
+    md, unzip = extracted_fmu(fmu_path)
     mi = md.coSimulation.modelIdentifier
     lib = unzip / "binaries" / "linux64" / f"{mi}.so"
     vars_ = {v.name: v for v in md.modelVariables}

@@ -141,3 +141,27 @@ def test_the_compiled_host_ends_with_the_process_that_started_it(tmp_path):
             parent.kill()
         if host is not None and os.path.exists(f"/proc/{host}"):
             os.kill(host, signal.SIGKILL)
+
+
+def test_an_fmu_is_read_and_extracted_once_per_file_version(tmp_path):
+    """`compiled.extracted_fmu` reads the model description and unzips the FMU once per file
+    version (path, time, size), into a folder that processes share; a changed file, or a folder
+    removed under it, is extracted again, and what it hands out is the FMU (its library there)."""
+    import os
+    import shutil
+
+    fmu = tmp_path / "copy.fmu"
+    shutil.copy(cosim.DEFAULT_FMU, fmu)
+    md, folder = compiled.extracted_fmu(fmu)
+    lib = folder / "binaries" / "linux64" / f"{md.coSimulation.modelIdentifier}.so"
+    assert lib.is_file() and (folder / "modelDescription.xml").is_file()
+    again = compiled.extracted_fmu(fmu)
+    assert again[0] is md and again[1] == folder, "the same file was read or extracted twice"
+    shutil.rmtree(folder)                                   # removed under the cache: extracted again
+    assert compiled.extracted_fmu(fmu)[1] == folder and lib.is_file()
+    st = fmu.stat()
+    os.utime(fmu, ns=(st.st_atime_ns, st.st_mtime_ns + 1_000_000_000))   # a new version of the file
+    md2, folder2 = compiled.extracted_fmu(fmu)
+    assert folder2 != folder and md2 is not md and (folder2 / "modelDescription.xml").is_file()
+    for f in (folder, folder2):
+        shutil.rmtree(f, ignore_errors=True)
