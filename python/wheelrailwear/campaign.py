@@ -328,8 +328,9 @@ class _Runner:
     """Runs a step's tasks, results in the tasks' order: serially (workers 0), on a LocalCluster
     of `workers` processes, or on the Dask scheduler at `scheduler`. One cluster (or client) for the
     whole campaign: its workers start once, not at every step (≈ 2.5 s a step on the 2-core VM),
-    and keep the FMU they extracted (`compiled.extracted_fmu`). A context manager: leaving it
-    closes the client and the cluster."""
+    and keep the FMU they extracted (`compiled.extracted_fmu`); a client that has lost its
+    scheduler is replaced at the next step. A context manager: leaving it closes the client and
+    the cluster."""
 
     def __init__(self, scheduler: str | None, workers: int, log):
         self.scheduler, self.workers, self.log = scheduler, workers, log
@@ -340,6 +341,8 @@ class _Runner:
             return [run_case(t) for t in tasks]
         from dask.distributed import Client, LocalCluster, as_completed
 
+        if self.client is not None and self.client.status != "running":
+            self.close()                           # lost (a scheduler restarted): connect anew
         if self.client is None:                    # at the first step, not before
             if self.scheduler:
                 self.client = Client(self.scheduler)
@@ -358,11 +361,17 @@ class _Runner:
     def __enter__(self):
         return self
 
+    def close(self):
+        client, cluster, self.client, self.cluster = self.client, self.cluster, None, None
+        try:
+            if client is not None:
+                client.close()
+        finally:
+            if cluster is not None:
+                cluster.close()
+
     def __exit__(self, *exc):
-        if self.client is not None:
-            self.client.close()
-        if self.cluster is not None:
-            self.cluster.close()
+        self.close()
 
 
 #: The checkpoint, in the output folder beside the results it continues: the state without its

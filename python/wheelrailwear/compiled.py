@@ -11,6 +11,7 @@ wear checkpoints in the form `wear_study` keeps them.
 
 from __future__ import annotations
 
+import atexit
 import json
 import os
 import shutil
@@ -118,18 +119,24 @@ def _track_spec(track, workdir: Path) -> dict:
 #: The FMUs this process has read: {(path, mtime_ns, size): (model description, folder)}. A
 #: campaign's worker runs hundreds of cases on one FMU; reading its model description (≈ 2 500
 #: variables) and unzipping it cost ≈ 0.3 s a case, so each is done once per process and again
-#: when the file changes.
+#: when the file changes or its folder has lost a file.
 _EXTRACTED: dict = {}
 _EXTRACTED_LOCK = threading.Lock()
 
 
-def extracted_fmu(fmu_path) -> tuple:
-    """(model description, folder) of the FMU at `fmu_path`, cached (above). The folder, which the
-    host only reads, is named after the file's path, time and size, in the temporary directory:
-    processes share it (one extracts into a folder of its own and renames it into place), and one
-    FMU build leaves one folder, not one per run."""
-    import hashlib
+def _remove_extracted():
+    for _, folder in _EXTRACTED.values():
+        shutil.rmtree(folder, ignore_errors=True)
 
+
+atexit.register(_remove_extracted)
+
+
+def extracted_fmu(fmu_path) -> tuple:
+    """(model description, folder) of the FMU at `fmu_path`, cached (above). The folder is this
+    process's own (a new temporary one, which the host only reads; removed when the process
+    exits), so processes and users share nothing. A folder whose model description or library
+    has gone is replaced by a fresh extraction."""
     import fmpy
 
     fmu_path = Path(fmu_path).resolve()
@@ -137,21 +144,21 @@ def extracted_fmu(fmu_path) -> tuple:
     key = (str(fmu_path), st.st_mtime_ns, st.st_size)
     with _EXTRACTED_LOCK:
         hit = _EXTRACTED.get(key)
-        if hit is None or not (hit[1] / "modelDescription.xml").is_file():
-            md = hit[0] if hit else fmpy.read_model_description(str(fmu_path))
-            tag = hashlib.sha256(repr(key).encode()).hexdigest()[:16]
-            unzip = Path(tempfile.gettempdir()) / f"wrw_fmu_{tag}"
-            if not (unzip / "modelDescription.xml").is_file():
-                part = Path(tempfile.mkdtemp(prefix=f"wrw_fmu_{tag}_"))
-                fmpy.extract(str(fmu_path), str(part))
-                try:
-                    part.rename(unzip)
-                except OSError:                 # another process was first: use its folder
-                    shutil.rmtree(part, ignore_errors=True)
-                    if not (unzip / "modelDescription.xml").is_file():
-                        raise RuntimeError(f"{unzip}: exists but holds no extracted FMU")
-            _EXTRACTED[key] = (md, unzip)
-        return _EXTRACTED[key]
+        if hit is not None:
+            md, folder = hit
+            lib = folder / "binaries" / "linux64" / f"{md.coSimulation.modelIdentifier}.so"
+            if (folder / "modelDescription.xml").is_file() and lib.is_file():
+                return hit
+            shutil.rmtree(folder, ignore_errors=True)
+        md = hit[0] if hit is not None else fmpy.read_model_description(str(fmu_path))
+        folder = Path(tempfile.mkdtemp(prefix="wrw_fmu_"))
+        try:
+            fmpy.extract(str(fmu_path), str(folder))
+        except BaseException:
+            shutil.rmtree(folder, ignore_errors=True)
+            raise
+        _EXTRACTED[key] = (md, folder)
+        return md, folder
 
 
 def compiled_spec(model: VehicleModel, track, cfg: "cosim.RunConfig", fmu_path, drive_parameters: dict,

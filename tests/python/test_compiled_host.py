@@ -145,23 +145,35 @@ def test_the_compiled_host_ends_with_the_process_that_started_it(tmp_path):
 
 def test_an_fmu_is_read_and_extracted_once_per_file_version(tmp_path):
     """`compiled.extracted_fmu` reads the model description and unzips the FMU once per file
-    version (path, time, size), into a folder that processes share; a changed file, or a folder
-    removed under it, is extracted again, and what it hands out is the FMU (its library there)."""
+    version (path, time, size) and process; a changed file, or a folder that has lost its library,
+    is extracted again; and a run's SPEC.json names the library of that one extraction."""
     import os
     import shutil
 
     fmu = tmp_path / "copy.fmu"
     shutil.copy(cosim.DEFAULT_FMU, fmu)
-    md, folder = compiled.extracted_fmu(fmu)
-    lib = folder / "binaries" / "linux64" / f"{md.coSimulation.modelIdentifier}.so"
-    assert lib.is_file() and (folder / "modelDescription.xml").is_file()
-    again = compiled.extracted_fmu(fmu)
-    assert again[0] is md and again[1] == folder, "the same file was read or extracted twice"
-    shutil.rmtree(folder)                                   # removed under the cache: extracted again
-    assert compiled.extracted_fmu(fmu)[1] == folder and lib.is_file()
-    st = fmu.stat()
-    os.utime(fmu, ns=(st.st_atime_ns, st.st_mtime_ns + 1_000_000_000))   # a new version of the file
-    md2, folder2 = compiled.extracted_fmu(fmu)
-    assert folder2 != folder and md2 is not md and (folder2 / "modelDescription.xml").is_file()
-    for f in (folder, folder2):
-        shutil.rmtree(f, ignore_errors=True)
+    folders = []
+    try:
+        md, folder = compiled.extracted_fmu(fmu)
+        folders.append(folder)
+        lib = folder / "binaries" / "linux64" / f"{md.coSimulation.modelIdentifier}.so"
+        assert lib.is_file() and (folder / "modelDescription.xml").is_file()
+        again = compiled.extracted_fmu(fmu)
+        assert again[0] is md and again[1] == folder, "the same file was read or extracted twice"
+        cfg = cosim.RunConfig(distance=50.0, step=1e-3, integrator="rk4")
+        params = VehicleParams()
+        spec = compiled.compiled_spec(VehicleModel(params), _track(50.0, cfg, params), cfg, fmu,
+                                      cosim.default_fmu_parameters("curved"), None, tmp_path)
+        assert spec["fmu"]["library"] == str(lib), "the run's spec did not use the cached extraction"
+        lib.unlink()                                        # lost under the cache: extracted anew
+        md1, folder1 = compiled.extracted_fmu(fmu)
+        folders.append(folder1)
+        assert md1 is md and (folder1 / lib.relative_to(folder)).is_file()
+        st = fmu.stat()
+        os.utime(fmu, ns=(st.st_atime_ns, st.st_mtime_ns + 1_000_000_000))   # a new version
+        md2, folder2 = compiled.extracted_fmu(fmu)
+        folders.append(folder2)
+        assert folder2 != folder1 and md2 is not md and (folder2 / "modelDescription.xml").is_file()
+    finally:
+        for f in folders:
+            shutil.rmtree(f, ignore_errors=True)
