@@ -316,28 +316,52 @@ fn a_call_on_an_instance_held_by_another_thread_is_refused_for_certain() {
 
 #[test]
 fn two_threads_on_one_c_api_model() {
+    // Each thread wants 200 evaluations and retries a refused call: a call on a model that the
+    // other thread's call holds is refused (busy), never blocked, raced or crashed. How many are
+    // refused depends on the scheduler (under load most can be: 283 of 400 calls once), so the
+    // test asserts what does not: every call either completes or is refused, both threads get
+    // their 200 evaluations, and each gives the single-thread result bit for bit.
     // SAFETY: the C API with valid out-pointers; the model pointer is shared on purpose.
     unsafe {
         let mut cfg = std::mem::zeroed();
         assert_eq!(wrw_config_default(&mut cfg), 0);
         let m = wrw_model_new(&cfg);
         assert!(!m.is_null());
+        let mut st = std::mem::zeroed();
+        assert_eq!(wrw_state_default(&mut st), 0);
+        let mut alone: WrwResult = std::mem::zeroed();
+        assert_eq!(wrw_model_evaluate(m, &st, &mut alone), 0);
         let shared = Shared(m as *mut c_void);
         let busy = AtomicUsize::new(0);
         let ok = AtomicUsize::new(0);
         let start = Barrier::new(2);
+        let alone = &alone;
         std::thread::scope(|s| {
             for _ in 0..2 {
                 s.spawn(|| {
                     let m = shared.get() as *mut WrwModel;
                     let mut st = std::mem::zeroed();
                     assert_eq!(wrw_state_default(&mut st), 0);
-                    let mut out = std::mem::zeroed();
+                    let mut out: WrwResult = std::mem::zeroed();
                     start.wait();
-                    for _ in 0..200 {
+                    let mut done = 0;
+                    let mut tries = 0usize;
+                    while done < 200 {
+                        tries += 1;
+                        assert!(tries < 10_000_000, "a thread was refused 10 million times");
                         match wrw_model_evaluate(m, &st, &mut out) {
-                            0 => ok.fetch_add(1, Ordering::Relaxed),
-                            _ => busy.fetch_add(1, Ordering::Relaxed),
+                            0 => {
+                                done += 1;
+                                ok.fetch_add(1, Ordering::Relaxed);
+                                assert!(
+                                    same_result(&out, alone),
+                                    "an evaluation beside another thread differs"
+                                );
+                            }
+                            _ => {
+                                busy.fetch_add(1, Ordering::Relaxed);
+                                std::thread::yield_now();
+                            }
                         };
                     }
                 });
@@ -345,10 +369,32 @@ fn two_threads_on_one_c_api_model() {
         });
         let (ok, busy) = (ok.into_inner(), busy.into_inner());
         eprintln!("two threads on one C API model: {ok} evaluations done, {busy} refused (busy)");
-        assert_eq!(ok + busy, 400);
-        assert!(ok >= 200);
+        assert_eq!(ok, 400);
         wrw_model_free(m);
     }
+}
+
+/// Whether two C API results agree bit for bit in the wheels' forces, moments, normal loads,
+/// Tγ and patch counts, the solved pose and ω, and the status.
+fn same_result(a: &WrwResult, b: &WrwResult) -> bool {
+    let bits = |r: &WrwResult| {
+        let mut v: Vec<u64> = vec![
+            r.solved_z.to_bits(),
+            r.solved_roll.to_bits(),
+            r.solved_omega.to_bits(),
+            u64::from(r.status),
+        ];
+        for w in &r.wheels {
+            v.extend(w.force.iter().chain(&w.moment).map(|x| x.to_bits()));
+            v.extend([
+                w.normal.to_bits(),
+                w.t_gamma.to_bits(),
+                u64::from(w.n_patches),
+            ]);
+        }
+        v
+    };
+    bits(a) == bits(b)
 }
 
 const CHILD: &str = "WRW_WILD_POINTERS_CHILD";
