@@ -9,8 +9,7 @@ mod fmi_support;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 
-use fmi_support::{Fmu, Log, vr};
-use wheel_rail_wear::boundary::variables::variables;
+use fmi_support::{Fmu, Log, all_real_vrs, vr};
 use wheel_rail_wear::fmi2::export::{fmi2DoStep, fmi2GetReal, fmi2SetReal};
 
 struct Counting;
@@ -68,11 +67,7 @@ fn steps(c: &Fmu, k0: usize, n: usize, outs: &[u32], buf: &mut [f64]) -> usize {
 
 #[test]
 fn steps_with_the_wear_outputs_allocate_nothing_and_a_profile_update_does() {
-    let outs: Vec<u32> = variables()
-        .iter()
-        .filter(|v| v.ty == wheel_rail_wear::boundary::variables::VarType::Real)
-        .map(|v| v.vr)
-        .collect();
+    let outs = all_real_vrs();
     let mut buf = vec![0.0; outs.len()];
     // (normalMode, contactModel, omegaMode)
     for (normal, model, omega) in [(1, 1, 1), (1, 3, 1), (2, 1, 1), (2, 1, 2), (1, 2, 1)] {
@@ -174,5 +169,61 @@ fn model_exchange_steps_and_derivatives_allocate_nothing() {
             0,
             "normalMode {normal}, contactModel {model}"
         );
+    }
+}
+
+/// A host's rollback ring (the vehicle run keeps one): fmi2GetFMUstate into a state it already
+/// holds, and fmi2SetFMUstate from it, allocate nothing once running; a new state (into NULL)
+/// does allocate, which shows that the counter counts. The restored instance steps on as it did.
+#[test]
+fn get_fmu_state_into_a_held_state_and_set_fmu_state_allocate_nothing() {
+    use wheel_rail_wear::fmi2::export::{fmi2FreeFMUstate, fmi2GetFMUstate, fmi2SetFMUstate};
+    let outs = all_real_vrs();
+    let mut buf = vec![0.0; outs.len()];
+    let log = Log::default();
+    let c = Fmu::new("alloc-state", &log);
+    assert_eq!(c.set_reals(&[(vr("ws.y"), 2e-3), (vr("ws.z"), -8e-5)]), 0);
+    assert_eq!(c.initialise(), 0, "{:?}", log.lock().unwrap());
+    steps(&c, 0, 5, &outs, &mut buf);
+    let mut ring = [std::ptr::null_mut(); 3];
+    let before = allocations();
+    for st in ring.iter_mut() {
+        // SAFETY: a live instance; a writable pointer to NULL.
+        assert_eq!(unsafe { fmi2GetFMUstate(c.raw(), st) }, 0);
+    }
+    assert!(
+        allocations() > before,
+        "a new state allocates (the counter counts)"
+    );
+    let mut reference = vec![0.0; outs.len()];
+    let before = allocations();
+    for k in 5..35 {
+        let slot = &mut ring[k % 3];
+        // SAFETY: a live instance; a state of it.
+        unsafe {
+            assert_eq!(fmi2GetFMUstate(c.raw(), slot), 0);
+        }
+        steps(&c, k, 1, &outs, &mut reference);
+        // back to the state just saved, and the same step again
+        // SAFETY: as above.
+        unsafe {
+            assert_eq!(fmi2SetFMUstate(c.raw(), *slot), 0);
+        }
+        steps(&c, k, 1, &outs, &mut buf);
+        assert!(
+            buf.iter()
+                .zip(&reference)
+                .all(|(a, b)| a.to_bits() == b.to_bits()),
+            "step {k}: the step after a restore differs"
+        );
+    }
+    assert_eq!(
+        allocations() - before,
+        0,
+        "30 steps with a ring of 3 states"
+    );
+    for st in ring.iter_mut() {
+        // SAFETY: a live instance; its state, freed once.
+        assert_eq!(unsafe { fmi2FreeFMUstate(c.raw(), st) }, 0);
     }
 }

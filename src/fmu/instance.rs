@@ -254,7 +254,7 @@ impl Tracker {
 }
 
 /// Everything an FMU state saves: the instance's live values are one, a saved state a copy.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, PartialEq)]
 pub struct Snapshot {
     state: State,
     /// The Real values, by position in the variable table (not by value reference).
@@ -287,6 +287,80 @@ pub struct Snapshot {
     update_pending: bool,
     /// Saved by a model-exchange instance (a state restores only into its own interface).
     me: bool,
+}
+
+/// Field by field, so that `clone_from` reuses the target's buffers: GetFMUstate into a state the
+/// host already holds (FMI 2.0 §2.1.8, FMI 3.0 `fmi3GetFMUState`) and SetFMUstate then allocate
+/// nothing, and a host that keeps a ring of states (the vehicle run's rollback saves eight per
+/// step) no longer pays an allocation and a free of the ≈ 2 500 values for each.
+impl Clone for Snapshot {
+    fn clone(&self) -> Self {
+        Snapshot {
+            state: self.state,
+            reals: self.reals.clone(),
+            ints: self.ints.clone(),
+            strings: self.strings.clone(),
+            tracker: self.tracker,
+            guess: self.guess,
+            stage_guess: self.stage_guess,
+            dirty: self.dirty,
+            time: self.time,
+            start_time: self.start_time,
+            stop_time: self.stop_time,
+            last_status: self.last_status,
+            wear: self.wear.clone(),
+            step_start: self.step_start,
+            prev_step_start: self.prev_step_start,
+            tracker_accepted: self.tracker_accepted,
+            update_pending: self.update_pending,
+            me: self.me,
+        }
+    }
+
+    fn clone_from(&mut self, o: &Self) {
+        // every field named: a new one is a compile error here until it is copied
+        let Snapshot {
+            state,
+            reals,
+            ints,
+            strings,
+            tracker,
+            guess,
+            stage_guess,
+            dirty,
+            time,
+            start_time,
+            stop_time,
+            last_status,
+            wear,
+            step_start,
+            prev_step_start,
+            tracker_accepted,
+            update_pending,
+            me,
+        } = self;
+        *state = o.state;
+        reals.clone_from(&o.reals);
+        ints.clone_from(&o.ints);
+        // a CString's clone_from allocates: the strings (parameters) rarely change
+        if *strings != o.strings {
+            strings.clone_from(&o.strings);
+        }
+        *tracker = o.tracker;
+        *guess = o.guess;
+        *stage_guess = o.stage_guess;
+        *dirty = o.dirty;
+        *time = o.time;
+        *start_time = o.start_time;
+        *stop_time = o.stop_time;
+        *last_status = o.last_status;
+        wear.clone_from(&o.wear);
+        *step_start = o.step_start;
+        *prev_step_start = o.prev_step_start;
+        *tracker_accepted = o.tracker_accepted;
+        *update_pending = o.update_pending;
+        *me = o.me;
+    }
 }
 
 const STATE_MAGIC: &[u8; 8] = b"WRWFMU2\0";

@@ -45,7 +45,7 @@ pub enum ProfileUpdate {
 }
 
 /// The accumulated wear of an instance (core units: mm, m, rad/s): part of its FMU state.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, PartialEq)]
 pub struct WearState {
     /// Depth (mm) accumulated since the start at each grid point, left and right wheel.
     pub depth: [Vec<f64>; 2],
@@ -70,6 +70,56 @@ pub struct WearState {
     pub rate_max: [f64; 2],
     /// The largest `depth` of either wheel (derived, like the bands).
     pub depth_max: f64,
+}
+
+/// Field by field, so that `clone_from` reuses the target's buffers (a saved FMU state
+/// overwritten in place allocates nothing).
+impl Clone for WearState {
+    fn clone(&self) -> Self {
+        WearState {
+            depth: self.depth.clone(),
+            rate: self.rate.clone(),
+            omega: self.omega,
+            rolled: self.rolled,
+            rolled_at_update: self.rolled_at_update,
+            depth_at_update: self.depth_at_update.clone(),
+            updates: self.updates,
+            rate_band: self.rate_band,
+            depth_band: self.depth_band,
+            rate_max: self.rate_max,
+            depth_max: self.depth_max,
+        }
+    }
+
+    fn clone_from(&mut self, o: &Self) {
+        // every field named: a new one is a compile error here until it is copied
+        let WearState {
+            depth,
+            rate,
+            omega,
+            rolled,
+            rolled_at_update,
+            depth_at_update,
+            updates,
+            rate_band,
+            depth_band,
+            rate_max,
+            depth_max,
+        } = self;
+        for s in 0..2 {
+            depth[s].clone_from(&o.depth[s]);
+            rate[s].clone_from(&o.rate[s]);
+            depth_at_update[s].clone_from(&o.depth_at_update[s]);
+        }
+        *omega = o.omega;
+        *rolled = o.rolled;
+        *rolled_at_update = o.rolled_at_update;
+        *updates = o.updates;
+        *rate_band = o.rate_band;
+        *depth_band = o.depth_band;
+        *rate_max = o.rate_max;
+        *depth_max = o.depth_max;
+    }
 }
 
 /// The largest value of `v` (0 if empty or all below).

@@ -163,6 +163,9 @@ type Rails = (
     [f64; N_WS],
 );
 
+/// The run's state at a step, for a rollback. Snapshots the run no longer needs go to a pool and
+/// are overwritten in place by the next ones (the FMUs' states too): a step allocates nothing.
+#[derive(Default)]
 struct Snapshot {
     n: usize,
     x: Vec<f64>,
@@ -205,6 +208,8 @@ pub struct CoSim<'a> {
     shadow_calls: usize,
     vr_out: Vec<u32>,
     vr_int: Vec<u32>,
+    /// The last step's interface Jacobian: its buffers serve the next one.
+    jac_spare: Option<Jacobian>,
 }
 
 fn set_parameters(inst: &Instance, pars: &[Param]) -> Result<(), String> {
@@ -279,6 +284,7 @@ impl<'a> CoSim<'a> {
             shadow_calls: 0,
             vr_out: spec.vr.outputs.clone(),
             vr_int: spec.vr.int_outputs.clone(),
+            jac_spare: None,
         })
     }
 
@@ -525,7 +531,14 @@ impl<'a> CoSim<'a> {
             "jacobian" | "jacobian-v" => {
                 let a = self.model.a;
                 let r = sp.rolling_radius;
-                let mut damping = vec![0.0; nf];
+                // the last step's buffers, refilled (a step allocates nothing)
+                let spare = self.jac_spare.take();
+                let (mut damping, mut v0, mut spare_k) = match spare {
+                    Some(j) => (j.damping, j.v0, j.stiffness),
+                    None => (Vec::new(), Vec::new(), None),
+                };
+                damping.clear();
+                damping.resize(nf, 0.0);
                 let mut spin = [0.0; N_WS];
                 for (j, o) in outs.iter().enumerate() {
                     let mut scale = 0.0;
@@ -545,7 +558,11 @@ impl<'a> CoSim<'a> {
                     rr[j] = damping[self.model.i_ws_y[j]] * r;
                 }
                 let stiffness = (cfg.coupling == "jacobian").then(|| {
-                    let mut k = Mat::zeros(nf, nf);
+                    let (mut k, mut q0) = match spare_k.take() {
+                        Some((k, q0, _)) => (k, q0),
+                        None => (Mat::zeros(nf, nf), Vec::new()),
+                    };
+                    k.a.fill(0.0);
                     let k_grav = 2.0 * sp.reference_load * sp.contact_angle_slope;
                     for j in 0..N_WS {
                         let (iy, ip) = (self.model.i_ws_y[j], self.model.i_ws_yaw[j]);
@@ -558,13 +575,17 @@ impl<'a> CoSim<'a> {
                     for j in 0..N_WS {
                         rail_rate[j] = 0.5 * (r1[j][0] + r1[j][1]);
                     }
-                    (k, x[..nf].to_vec(), rail_rate)
+                    q0.clear();
+                    q0.extend_from_slice(&x[..nf]);
+                    (k, q0, rail_rate)
                 });
                 let mut omega0 = [0.0; N_WS];
                 omega0.copy_from_slice(&x[self.model.i_omega()..self.model.i_omega() + N_WS]);
+                v0.clear();
+                v0.extend_from_slice(&x[nf..2 * nf]);
                 ctx.jac = Some(Jacobian {
                     damping,
-                    v0: x[nf..2 * nf].to_vec(),
+                    v0,
                     spin_damping: spin,
                     omega0,
                     roll_rate_gain: rr,
@@ -598,6 +619,7 @@ impl<'a> CoSim<'a> {
             return Err(format!("the state became non-finite at t = {t:.4} s"));
         }
         self.last_outs = outs;
+        self.jac_spare = ctx.jac.take();
         Ok(())
     }
 
@@ -664,24 +686,38 @@ impl<'a> CoSim<'a> {
             .any(|o| (0..2).any(|s| P_ANGLE[s].iter().any(|&k| o.r[k].abs() > lim)))
     }
 
-    fn snapshot(&self, n: usize, x: &[f64]) -> Result<Snapshot, String> {
-        let mut fmu = Vec::with_capacity(self.units.len() + self.shadows.len());
-        for u in self.units.iter().chain(&self.shadows) {
-            fmu.push(u.get_state()?);
-        }
-        Ok(Snapshot {
-            n,
-            x: x.to_vec(),
-            fy: self.fy_prev,
-            arms: self.arms,
-            oz: self.offset_z,
-            or: self.offset_roll,
-            tg: self.tgamma_sum,
-            tgs: self.tgamma_sum_shadow,
-            udot: self.rail_udot,
-            rows: self.rows.len(),
-            fmu,
-        })
+    /// The state at step `n`, written over a snapshot of `pool` where it holds one.
+    fn snapshot(&self, n: usize, x: &[f64], pool: &mut Vec<Snapshot>) -> Result<Snapshot, String> {
+        let mut s = match pool.pop() {
+            Some(mut s) => {
+                for (u, st) in self.units.iter().chain(&self.shadows).zip(&mut s.fmu) {
+                    u.get_state_into(st)?;
+                }
+                s.x.copy_from_slice(x);
+                s
+            }
+            None => {
+                let mut fmu = Vec::with_capacity(self.units.len() + self.shadows.len());
+                for u in self.units.iter().chain(&self.shadows) {
+                    fmu.push(u.get_state()?);
+                }
+                Snapshot {
+                    x: x.to_vec(),
+                    fmu,
+                    ..Snapshot::default()
+                }
+            }
+        };
+        s.n = n;
+        s.fy = self.fy_prev;
+        s.arms = self.arms;
+        s.oz = self.offset_z;
+        s.or = self.offset_roll;
+        s.tg = self.tgamma_sum;
+        s.tgs = self.tgamma_sum_shadow;
+        s.udot = self.rail_udot;
+        s.rows = self.rows.len();
+        Ok(s)
     }
 
     fn restore(&mut self, s: &Snapshot) -> Result<Vec<f64>, String> {
@@ -752,6 +788,7 @@ impl<'a> CoSim<'a> {
         let mut checkpoints: Vec<Checkpoint> = Vec::new();
         let can_refine = cfg.refine > 1;
         let mut ring: Vec<Snapshot> = Vec::new();
+        let mut pool: Vec<Snapshot> = Vec::new();
         let (mut refine_until, mut level) = (0usize, 1usize);
         let mut refine_active = false;
         let can_flange = cfg.flange_substeps > 1;
@@ -762,10 +799,10 @@ impl<'a> CoSim<'a> {
         let mut n = 0usize;
         while n < n_steps {
             if can_refine {
-                ring.push(self.snapshot(n, &x)?);
+                let snap = self.snapshot(n, &x, &mut pool)?;
+                ring.push(snap);
                 if ring.len() > cfg.rollback_steps.max(1) + 1 {
-                    let s = ring.remove(0);
-                    self.free(s);
+                    pool.push(ring.remove(0));
                 }
             }
             if !refine_active || n >= refine_until {
@@ -815,9 +852,7 @@ impl<'a> CoSim<'a> {
                     if can_refine && !ring.is_empty() && sub.max(1) * cfg.refine <= cfg.refine_max {
                         level = sub.max(1) * cfg.refine;
                         let snap = ring.remove(0);
-                        for s in ring.drain(..) {
-                            self.free(s);
-                        }
+                        pool.append(&mut ring);
                         x = self.restore(&snap)?;
                         refine_until = snap.n + 2 * cfg.rollback_steps.max(1);
                         refine_active = true;
@@ -868,9 +903,7 @@ impl<'a> CoSim<'a> {
                 checkpoints.push(self.checkpoint(run_m, settle)?);
                 t_check += tic.elapsed().as_secs_f64();
                 next_check += cfg.checkpoint_every_m;
-                for s in ring.drain(..) {
-                    self.free(s);
-                }
+                pool.append(&mut ring);
             }
             let now = Instant::now();
             if cfg.progress_every > 0.0 && (now - last_progress).as_secs_f64() > cfg.progress_every
@@ -886,7 +919,7 @@ impl<'a> CoSim<'a> {
                 ));
             }
         }
-        for s in ring.drain(..) {
+        for s in ring.drain(..).chain(pool.drain(..)) {
             self.free(s);
         }
         let distance_m = n as f64 * h * cfg.speed;

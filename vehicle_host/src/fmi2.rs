@@ -293,11 +293,17 @@ impl<'a> Instance<'a> {
 
     /// fmi2GetFMUstate.
     pub fn get_state(&self) -> Result<FmuState, String> {
-        let mut st: State = std::ptr::null_mut();
-        // SAFETY: a valid out-pointer.
-        let s = unsafe { (self.lib.api.get_state)(self.c, &mut st) };
-        self.check("fmi2GetFMUstate", s)?;
-        Ok(FmuState(st))
+        let mut st = FmuState(std::ptr::null_mut());
+        self.get_state_into(&mut st)?;
+        Ok(st)
+    }
+
+    /// fmi2GetFMUstate into a state of this instance that the host already holds: the FMU
+    /// overwrites it in place (FMI 2.0 §2.1.8), without allocating.
+    pub fn get_state_into(&self, st: &mut FmuState) -> Result<(), String> {
+        // SAFETY: a valid out-pointer to NULL or to a state of this instance.
+        let s = unsafe { (self.lib.api.get_state)(self.c, &mut st.0) };
+        self.check("fmi2GetFMUstate", s)
     }
 
     /// fmi2SetFMUstate.
