@@ -291,8 +291,9 @@ pub struct Snapshot {
 
 /// Field by field, so that `clone_from` reuses the target's buffers: GetFMUstate into a state the
 /// host already holds (FMI 2.0 §2.1.8, FMI 3.0 `fmi3GetFMUState`) and SetFMUstate then allocate
-/// nothing, and a host that keeps a ring of states (the vehicle run's rollback saves eight per
-/// step) no longer pays an allocation and a free of the ≈ 2 500 values for each.
+/// nothing, and a host that keeps a ring of states (the vehicle run's rollback saves one per
+/// wheelset and step, four to eight) no longer pays an allocation and a free of the ≈ 2 500
+/// values for each.
 impl Clone for Snapshot {
     fn clone(&self) -> Self {
         Snapshot {
